@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.16)
+project(agri_machine_stack CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Python rostests only find generated messages if this exists at configure time.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/python3/dist-packages)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_msgs
+  diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs message_generation rostest)
+find_package(Eigen3 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(yaml-cpp REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
+add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ams_core ams_ros
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+                 message_runtime tf2_ros)
+
+# ---- ROS-free core ------------------------------------------------------------------------
+add_library(ams_core
+  src/machine/machine_description.cpp
+  src/kinematics/tractor_implement_model.cpp
+  src/kinematics/joint_integrator.cpp
+  src/kinematics/enu_converter.cpp
+  src/blades/cycloid.cpp
+  src/blades/blade_kinematics.cpp
+  src/blades/blade_calculator.cpp
+  src/blades/trochoid_trail.cpp)
+target_include_directories(ams_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
+                      nlohmann_json::nlohmann_json)
+
+# ---- ROS wrappers -------------------------------------------------------------------------
+add_library(ams_ros
+  src/ros/kinematics_ros_converter.cpp
+  src/ros/blades_ros_converter.cpp
+  src/ros/param_reader.cpp
+  src/ros/tractor_kinematics.cpp
+  src/ros/blade_state_publisher.cpp)
+target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
+add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+foreach(node tractor_kinematics_node blade_state_node)
+  add_executable(${node} src/nodes/${node}.cpp)
+  target_link_libraries(${node} ams_ros)
+endforeach()
+
+# ---- command line -------------------------------------------------------------------------
+add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp)
+target_include_directories(agri PRIVATE include)
+target_link_libraries(agri ams_core CLI11::CLI11)
+set_target_properties(agri PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+
+# ---- tests --------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  include(test/tests.cmake)
+endif()

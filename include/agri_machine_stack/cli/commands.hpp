@@ -1,0 +1,13 @@
+// Sub-commands of the `agri` command-line tool.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace agri_machine_stack {
+namespace cli {
+
+/// Registers `agri blade ...` on the app.
+void addBladeCommand(CLI::App& app);
+
+}  // namespace cli
+}  // namespace agri_machine_stack

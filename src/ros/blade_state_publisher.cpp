@@ -1,0 +1,158 @@
+#include "agri_machine_stack/ros/blade_state_publisher.hpp"
+
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+
+#include "agri_machine_stack/BladeStateArray.h"
+#include "agri_machine_stack/ros/blades_ros_converter.hpp"
+#include "agri_machine_stack/ros/kinematics_ros_converter.hpp"
+#include "agri_machine_stack/ros/param_reader.hpp"
+
+namespace agri_machine_stack {
+namespace ros_io {
+
+BladeStatePublisher::BladeStatePublisher(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), health_(50.0), diag_(nh, pnh) {
+  ParamReader p(pnh);
+  const std::string param = p.text("implement_description", "implement/robot_description");
+  implement_ = machine::parseImplement(urdfParam(nh_, param), "parameter " + nh_.resolveName(param));
+  rate_ = p.number("rate", 50.0, 1.0, 1000.0);
+  marker_period_ = 1.0 / p.number("marker_rate", 5.0, 0.1, 100.0);
+  revolutions_ = p.number("marker_revolutions", 2.0, 0.1, 50.0);
+  samples_per_rev_ = static_cast<int>(p.number("marker_samples_per_revolution", 72, 4, 3600));
+  ground_z_ = p.number("ground_z", 0.0, -1e4, 1e4);
+  odom_frame_ = p.text("odom_frame", "odom");
+  health_ = TimerHealth(rate_);
+
+  using nav_msgs::Odometry;
+  using sensor_msgs::JointState;
+  odom_sub_ = nh_.subscribe<Odometry>(
+      "implement/odom", 200, [this](const Odometry::ConstPtr& m) { odom_queue_.push_back(*m); });
+  joint_sub_ = nh_.subscribe<JointState>("joint_states", 200, [this](const JointState::ConstPtr& m) {
+    joint_history_.push_back(*m);
+  });
+  states_pub_ = nh_.advertise<BladeStateArray>("blade_states", 50);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("blade_markers", 2);
+  diag_.setHardwareID("blade_state");
+  diag_.add("blade_states", this, &BladeStatePublisher::diagnose);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &BladeStatePublisher::onTimer, this);
+}
+
+bool BladeStatePublisher::jointsAt(double t, std::map<std::string, blades::JointMotion>& out) const {
+  const sensor_msgs::JointState* best = nullptr;
+  for (const auto& js : joint_history_) {
+    if (js.header.stamp.toSec() <= t + 1e-9) best = &js;
+  }
+  if (!best) return false;
+  out = fromJointState(*best);
+  const double dt = t - best->header.stamp.toSec();
+  for (auto& kv : out) kv.second.angle += kv.second.rate * dt;
+  return true;
+}
+
+void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
+  health_.tick(e);
+  // Drop joint states that carry NaN/Inf, and keep the history short.
+  for (auto it = joint_history_.begin(); it != joint_history_.end();) {
+    if (!isFinite(*it)) {
+      ++dropped_;
+      ++dropped_window_;
+      last_problem_ = "dropped a joint state with NaN or Inf on " + nh_.resolveName("joint_states");
+      ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", last_problem_.c_str());
+      it = joint_history_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  while (!odom_queue_.empty()) {
+    const nav_msgs::Odometry& o = odom_queue_.front();
+    if (joint_history_.empty() || joint_history_.back().header.stamp < o.header.stamp) {
+      // Wait for a joint state at or after this stamp, unless they stopped coming.
+      if (odom_queue_.size() < 100) break;
+      ++waiting_;
+    }
+    process(o);
+    odom_queue_.pop_front();
+  }
+  while (joint_history_.size() > 2 && odom_queue_.empty() &&
+         joint_history_[1].header.stamp.toSec() <= last_stamp_) {
+    joint_history_.pop_front();
+  }
+  diag_.update();
+}
+
+void BladeStatePublisher::process(const nav_msgs::Odometry& odom) {
+  if (!isFinite(odom)) {
+    ++dropped_;
+    ++dropped_window_;
+    last_problem_ = "dropped implement odometry with NaN or Inf on " +
+                    nh_.resolveName("implement/odom");
+    ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", last_problem_.c_str());
+    return;
+  }
+  const double t = odom.header.stamp.toSec();
+  if (t < last_stamp_) {
+    ++resets_;
+    last_problem_ = "time jumped backwards";
+    ROS_WARN("blade_state_node: stamp went back from %.3f to %.3f s; trails reset", last_stamp_, t);
+    trail_.clear();
+    last_marker_ = -1e9;
+    while (!joint_history_.empty() && joint_history_.front().header.stamp.toSec() > t + 1e-9) {
+      joint_history_.pop_front();
+    }
+  }
+  last_stamp_ = t;
+  std::map<std::string, blades::JointMotion> joints;
+  if (!jointsAt(t, joints)) {
+    ++waiting_;
+    return;  // nothing known about the rotors yet
+  }
+  const blades::ImplementState st = implementStateFromOdometry(odom, ground_z_);
+  const blades::BladeStates states = computeBladeStates(implement_, st, joints);
+  states_pub_.publish(
+      toBladeStateArray(states, odom.header.stamp, odom_frame_, odom.child_frame_id));
+  ++published_;
+  trail_.add(t, st.odom_to_implement);
+  if (t - last_marker_ >= marker_period_ && markers_pub_.getNumSubscribers() > 0) {
+    publishMarkers(odom.header.stamp, states, joints);
+    last_marker_ = t;
+  }
+}
+
+void BladeStatePublisher::publishMarkers(const ros::Time& stamp, const blades::BladeStates& states,
+                                         const std::map<std::string, blades::JointMotion>& joints) {
+  std::vector<std::vector<Eigen::Vector3d>> paths;
+  for (const auto& rotor : implement_.rotors) {
+    blades::JointMotion jm;
+    auto it = joints.find(rotor.joint);
+    if (it != joints.end()) jm = it->second;
+    for (const auto& blade : rotor.blades) {
+      paths.push_back(trail_.tipPath(rotor, blade, stamp.toSec(), jm.angle, jm.rate, revolutions_,
+                                     samples_per_rev_));
+    }
+  }
+  markers_pub_.publish(toTrochoidMarkers(paths, states, stamp, odom_frame_));
+}
+
+void BladeStatePublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  using diagnostic_msgs::DiagnosticStatus;
+  if (dropped_window_ > 0) {
+    stat.summary(DiagnosticStatus::WARN, last_problem_);
+  } else if (health_.missed() > missed_seen_) {
+    stat.summaryf(DiagnosticStatus::WARN, "timer missed its %.1f Hz rate", health_.rate());
+  } else if (published_ == 0) {
+    stat.summary(DiagnosticStatus::WARN, "waiting for implement/odom and joint_states");
+  } else {
+    stat.summary(DiagnosticStatus::OK, "running");
+  }
+  stat.add("published", published_);
+  stat.add("dropped_inputs", dropped_);
+  stat.add("resets", resets_);
+  stat.add("timer_missed", health_.missed());
+  dropped_window_ = 0;
+  missed_seen_ = health_.missed();
+}
+
+}  // namespace ros_io
+}  // namespace agri_machine_stack
