@@ -29,7 +29,7 @@ BladeStatePublisher::BladeStatePublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   using sensor_msgs::JointState;
   odom_sub_ = nh_.subscribe<Odometry>(
       "implement/odom", 200, [this](const Odometry::ConstPtr& m) { odom_queue_.push_back(*m); });
-  joint_sub_ = nh_.subscribe<JointState>("joint_states", 200, [this](const JointState::ConstPtr& m) {
+  joint_sub_ = nh_.subscribe<JointState>("implement/joint_states", 200, [this](const JointState::ConstPtr& m) {
     joint_history_.push_back(*m);
   });
   states_pub_ = nh_.advertise<BladeStateArray>("blade_states", 50);
@@ -58,7 +58,7 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
     if (!isFinite(*it)) {
       ++dropped_;
       ++dropped_window_;
-      last_problem_ = "dropped a joint state with NaN or Inf on " + nh_.resolveName("joint_states");
+      last_problem_ = "dropped a joint state with NaN or Inf on " + nh_.resolveName("implement/joint_states");
       ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", last_problem_.c_str());
       it = joint_history_.erase(it);
     } else {

@@ -99,7 +99,8 @@ TractorKinematics::TractorKinematics(ros::NodeHandle nh, ros::NodeHandle pnh)
   tractor_odom_pub_ = nh_.advertise<nav_msgs::Odometry>("tractor/odom", 50);
   implement_odom_pub_ = nh_.advertise<nav_msgs::Odometry>("implement/odom", 50);
   hitch_angle_pub_ = nh_.advertise<std_msgs::Float64>("implement/hitch_angle", 50);
-  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 50);
+  tractor_joint_pub_ = nh_.advertise<sensor_msgs::JointState>("tractor/joint_states", 50);
+  implement_joint_pub_ = nh_.advertise<sensor_msgs::JointState>("implement/joint_states", 50);
   diag_.setHardwareID("tractor_kinematics");
   diag_.add("kinematics", this, &TractorKinematics::diagnose);
   timer_ = nh_.createTimer(ros::Duration(1.0 / cfg_.rate), &TractorKinematics::onTimer, this);
@@ -281,9 +282,8 @@ void TractorKinematics::publish(const ros::Time& stamp) {
   std_msgs::Float64 angle;
   angle.data = model_->articulation() * 180.0 / M_PI;  // DDI 466: degrees
   hitch_angle_pub_.publish(angle);
-  std::map<std::string, blades::JointMotion> all = implement_joints_.joints();
-  for (const auto& kv : tractor_joints_.joints()) all[kv.first] = kv.second;
-  joint_pub_.publish(toJointState(all, stamp));
+  tractor_joint_pub_.publish(toJointState(tractor_joints_.joints(), stamp));
+  implement_joint_pub_.publish(toJointState(implement_joints_.joints(), stamp));
 }
 
 void TractorKinematics::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {

@@ -87,7 +87,8 @@ class TractorKinematics {
   TimerHealth health_;
 
   ros::Subscriber cmd_sub_, odom_sub_, fix_sub_, heading_sub_, depth_sub_;
-  ros::Publisher tractor_odom_pub_, implement_odom_pub_, hitch_angle_pub_, joint_pub_;
+  ros::Publisher tractor_odom_pub_, implement_odom_pub_, hitch_angle_pub_, tractor_joint_pub_,
+      implement_joint_pub_;
   tf2_ros::TransformBroadcaster tf_;
   diagnostic_updater::Updater diag_;
   ros::Timer timer_;

@@ -1,0 +1,5 @@
+# VRT strip vertical rotary tiller at the study's optimum (spec 1.1, 6): overrides of
+# config/tractor_kinematics_node.yaml.
+mount: mounted         # three-point hitch
+working_depth: 0.15    # m: tillage depth 15 cm
+rotor_rpm: 281.5       # r/min: optimum rotor speed
