@@ -16,7 +16,10 @@
   </group>
   <group ns="implement">
     <param name="robot_description" textfile="$(arg pkg)/urdf/$(arg machine).urdf"/>
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="state_publisher"/>
+    <!-- A high publish_frequency makes every joint state a transform (none skipped). -->
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="state_publisher">
+      <param name="publish_frequency" value="1000.0"/>
+    </node>
   </group>
 
   <node pkg="agri_machine_stack" type="tractor_kinematics_node" name="tractor_kinematics"

@@ -10,4 +10,4 @@ foreach(t ${AMS_UNIT_TESTS})
   target_compile_definitions(${t} PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
-include(test/rostests.cmake OPTIONAL)
+include(test/rostests.cmake)

@@ -8,6 +8,7 @@ namespace kinematics {
 
 void JointIntegrator::addPowered(const std::string& joint, double rate) {
   joints_[joint] = blades::JointMotion{0.0, rate};
+  powered_[joint] = Powered{};
 }
 
 void JointIntegrator::addWheel(const machine::WheelGeometry& wheel) {
@@ -18,13 +19,21 @@ void JointIntegrator::addWheel(const machine::WheelGeometry& wheel) {
 void JointIntegrator::setRate(const std::string& joint, double rate) {
   auto it = joints_.find(joint);
   if (it == joints_.end()) throw std::out_of_range("unknown joint \"" + joint + "\"");
+  auto p = powered_.find(joint);
+  if (p != powered_.end() && rate != it->second.rate) {
+    p->second.ref_angle = it->second.angle;
+    p->second.ref_t = t_;
+  }
   it->second.rate = rate;
 }
 
 void JointIntegrator::reset(double t) {
   t_ = t;
-  for (auto& kv : joints_) kv.second.angle = blades::wrapTwoPi(kv.second.rate * t);
-  for (const auto& w : wheels_) joints_[w.geometry.joint].angle = 0.0;
+  for (auto& kv : joints_) kv.second.angle = 0.0;
+  for (auto& kv : powered_) {
+    kv.second = Powered{};
+    joints_[kv.first].angle = blades::wrapTwoPi(joints_[kv.first].rate * t);
+  }
 }
 
 void JointIntegrator::updateWheelRates(const Eigen::Matrix3d& rot, const Eigen::Vector3d& lin,
@@ -45,7 +54,13 @@ void JointIntegrator::advance(double t_new, const Eigen::Matrix3d& rot,
   const double dt = t_new - t_;
   if (!(dt > 0.0)) return;
   updateWheelRates(rot, lin, ang);
-  for (auto& kv : joints_) kv.second.angle = blades::wrapTwoPi(kv.second.angle + kv.second.rate * dt);
+  for (auto& kv : joints_) {
+    auto p = powered_.find(kv.first);
+    kv.second.angle =
+        p == powered_.end()
+            ? blades::wrapTwoPi(kv.second.angle + kv.second.rate * dt)
+            : blades::wrapTwoPi(p->second.ref_angle + kv.second.rate * (t_new - p->second.ref_t));
+  }
   t_ = t_new;
 }
 

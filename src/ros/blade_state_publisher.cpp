@@ -57,9 +57,10 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
   for (auto it = joint_history_.begin(); it != joint_history_.end();) {
     if (!isFinite(*it)) {
       ++dropped_;
-      ++dropped_window_;
-      last_problem_ = "dropped a joint state with NaN or Inf on " + nh_.resolveName("implement/joint_states");
-      ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", last_problem_.c_str());
+      const std::string what =
+          "dropped a joint state with NaN or Inf on " + nh_.resolveName("implement/joint_states");
+      problems_.note(what);
+      ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", what.c_str());
       it = joint_history_.erase(it);
     } else {
       ++it;
@@ -67,8 +68,16 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
   }
   while (!odom_queue_.empty()) {
     const nav_msgs::Odometry& o = odom_queue_.front();
-    if (joint_history_.empty() || joint_history_.back().header.stamp < o.header.stamp) {
-      // Wait for a joint state at or after this stamp, unless they stopped coming.
+    // Ready when a joint state has this stamp (the kinematics node stamps both alike), or a
+    // newer one of the same epoch exists (another joint source); else wait a little.
+    const double t = o.header.stamp.toSec();
+    bool ready = false;
+    for (const auto& js : joint_history_) ready = ready || std::abs(js.header.stamp.toSec() - t) < 1e-6;
+    if (!ready && !joint_history_.empty()) {
+      const double newest = joint_history_.back().header.stamp.toSec();
+      ready = newest > t && newest - t < 1.0;
+    }
+    if (!ready) {
       if (odom_queue_.size() < 100) break;
       ++waiting_;
     }
@@ -85,16 +94,16 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
 void BladeStatePublisher::process(const nav_msgs::Odometry& odom) {
   if (!isFinite(odom)) {
     ++dropped_;
-    ++dropped_window_;
-    last_problem_ = "dropped implement odometry with NaN or Inf on " +
-                    nh_.resolveName("implement/odom");
-    ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", last_problem_.c_str());
+    const std::string what =
+        "dropped implement odometry with NaN or Inf on " + nh_.resolveName("implement/odom");
+    problems_.note(what);
+    ROS_WARN_THROTTLE(2.0, "blade_state_node: %s", what.c_str());
     return;
   }
   const double t = odom.header.stamp.toSec();
   if (t < last_stamp_) {
     ++resets_;
-    last_problem_ = "time jumped backwards";
+    problems_.note("time jumped backwards");
     ROS_WARN("blade_state_node: stamp went back from %.3f to %.3f s; trails reset", last_stamp_, t);
     trail_.clear();
     last_marker_ = -1e9;
@@ -137,8 +146,8 @@ void BladeStatePublisher::publishMarkers(const ros::Time& stamp, const blades::B
 
 void BladeStatePublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   using diagnostic_msgs::DiagnosticStatus;
-  if (dropped_window_ > 0) {
-    stat.summary(DiagnosticStatus::WARN, last_problem_);
+  if (problems_.any()) {
+    stat.summary(DiagnosticStatus::WARN, problems_.text());
   } else if (health_.missed() > missed_seen_) {
     stat.summaryf(DiagnosticStatus::WARN, "timer missed its %.1f Hz rate", health_.rate());
   } else if (published_ == 0) {
@@ -150,7 +159,7 @@ void BladeStatePublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   stat.add("dropped_inputs", dropped_);
   stat.add("resets", resets_);
   stat.add("timer_missed", health_.missed());
-  dropped_window_ = 0;
+  problems_.clear();
   missed_seen_ = health_.missed();
 }
 

@@ -109,7 +109,7 @@ TractorKinematics::TractorKinematics(ros::NodeHandle nh, ros::NodeHandle pnh)
 void TractorKinematics::restart(double t, const kinematics::PlanarPose& pose, const char* why) {
   if (started_) {
     ++restarts_;
-    last_problem_ = why;
+    problems_.note(why);
     ROS_WARN("tractor_kinematics: %s; restarting the model at t = %.3f s", why, t);
   }
   model_->reset(t, pose, 0.0);
@@ -121,8 +121,7 @@ void TractorKinematics::restart(double t, const kinematics::PlanarPose& pose, co
 
 void TractorKinematics::dropped(const std::string& topic, const std::string& what) {
   ++dropped_count_;
-  ++dropped_window_;
-  last_problem_ = "dropped " + what + " on " + nh_.resolveName(topic);
+  problems_.note("dropped " + what + " on " + nh_.resolveName(topic));
   ROS_WARN_THROTTLE(2.0, "tractor_kinematics: dropped %s on %s", what.c_str(),
                     nh_.resolveName(topic).c_str());
 }
@@ -137,7 +136,7 @@ void TractorKinematics::onTimer(const ros::TimerEvent& e) {
     cmd_.reset();
     started_ = false;
     ++restarts_;
-    last_problem_ = "time jumped backwards";
+    problems_.note("time jumped backwards");
     ROS_WARN("tractor_kinematics: time jumped backwards by %.3f s; state reset",
              (last_timer_ - now).toSec());
   }
@@ -292,8 +291,8 @@ void TractorKinematics::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
     stat.summaryf(DiagnosticStatus::ERROR, "jack-knife: articulation %.1f deg beyond %.1f deg",
                   model_->articulation() * 180 / M_PI,
                   model_->hitch().jackknife_limit * 180 / M_PI);
-  } else if (dropped_window_ > 0) {
-    stat.summary(DiagnosticStatus::WARN, last_problem_);
+  } else if (problems_.any()) {
+    stat.summary(DiagnosticStatus::WARN, problems_.text());
   } else if (health_.missed() > missed_seen_) {
     stat.summaryf(DiagnosticStatus::WARN, "timer missed its %.1f Hz rate", health_.rate());
   } else {
@@ -306,7 +305,7 @@ void TractorKinematics::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("restarts", restarts_);
   stat.add("timer_ticks", health_.ticks());
   stat.add("timer_missed", health_.missed());
-  dropped_window_ = 0;
+  problems_.clear();
   missed_seen_ = health_.missed();
 }
 

@@ -42,7 +42,14 @@ class JointIntegrator {
   struct Wheel {
     machine::WheelGeometry geometry;
   };
+  /// Powered joints: angle = ref_angle + rate (t - ref_t), re-referenced on a rate change,
+  /// so that the angle at a stamp does not depend on where a run started.
+  struct Powered {
+    double ref_t = 0.0;
+    double ref_angle = 0.0;
+  };
   std::map<std::string, blades::JointMotion> joints_;
+  std::map<std::string, Powered> powered_;
   std::vector<Wheel> wheels_;
   double t_ = 0.0;
 };

@@ -50,10 +50,9 @@ class BladeStatePublisher {
   long published_ = 0;
   long waiting_ = 0;
   long dropped_ = 0;
-  long dropped_window_ = 0;
   long resets_ = 0;
   long missed_seen_ = 0;
-  std::string last_problem_;
+  ProblemWindow problems_;  ///< since the last diagnostics update
   TimerHealth health_;
 
   ros::Subscriber odom_sub_, joint_sub_;

@@ -4,6 +4,10 @@
 
 #include <ros/timer.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 namespace agri_machine_stack {
 namespace ros_io {
 
@@ -22,6 +26,25 @@ class TimerHealth {
   double period_;
   long ticks_ = 0;
   long missed_ = 0;
+};
+
+/// Problems noted since the last diagnostics update (each text once), for a WARN summary
+/// that names all of them.
+class ProblemWindow {
+ public:
+  void note(const std::string& what) {
+    if (std::find(items_.begin(), items_.end(), what) == items_.end()) items_.push_back(what);
+  }
+  bool any() const { return !items_.empty(); }
+  std::string text() const {
+    std::string s;
+    for (const auto& i : items_) s += (s.empty() ? "" : "; ") + i;
+    return s;
+  }
+  void clear() { items_.clear(); }
+
+ private:
+  std::vector<std::string> items_;
 };
 
 }  // namespace ros_io

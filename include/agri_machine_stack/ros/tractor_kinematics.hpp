@@ -80,10 +80,9 @@ class TractorKinematics {
   std::optional<std::pair<double, kinematics::PlanarPose>> last_fix_pose_;
 
   long dropped_count_ = 0;
-  long dropped_window_ = 0;  ///< since the last diagnostics update
   long missed_seen_ = 0;
   long restarts_ = 0;
-  std::string last_problem_;
+  ProblemWindow problems_;  ///< since the last diagnostics update
   TimerHealth health_;
 
   ros::Subscriber cmd_sub_, odom_sub_, fix_sub_, heading_sub_, depth_sub_;

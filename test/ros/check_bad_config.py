@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""rostest: invalid parameters and URDFs stop the nodes with an error naming the key (or the
+URDF element) and the value. Each case runs the node in its own namespace and waits for it
+to exit with status 1."""
+import os
+import subprocess
+import unittest
+
+import rospkg
+import rospy
+import rostest
+
+PKG = rospkg.RosPack().get_path("agri_machine_stack")
+URDF = os.path.join(PKG, "urdf")
+NO_BLADES = """<?xml version="1.0"?><robot name="bad"><link name="implement"/>
+<link name="implement_hitch"/><joint name="h" type="fixed"><parent link="implement"/>
+<child link="implement_hitch"/><origin xyz="0.6 0 0.5"/></joint><link name="rotor_x"/>
+<joint name="rotor_x_joint" type="continuous"><parent link="implement"/><child link="rotor_x"/>
+<axis xyz="0 0 1"/></joint></robot>"""
+
+
+def node_binary(name):
+    devel = os.environ.get("AMS_DEVEL_LIB")
+    if devel:
+        return os.path.join(devel, name)
+    import roslib.packages
+    return roslib.packages.find_node("agri_machine_stack", name)[0]
+
+
+class BadConfig(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("check_bad_config")
+        cls.count = 0
+        with open(os.path.join(URDF, "tractor.urdf")) as f:
+            cls.tractor = f.read()
+        with open(os.path.join(URDF, "vrt.urdf")) as f:
+            cls.vrt = f.read()
+
+    def run_case(self, node, params, must_contain, implement=None, tractor=True):
+        BadConfig.count += 1
+        ns = f"/bad_case_{BadConfig.count}"
+        if tractor:
+            rospy.set_param(ns + "/tractor/robot_description", self.tractor)
+        if implement is not False:
+            rospy.set_param(ns + "/implement/robot_description", implement or self.vrt)
+        name = node.replace("_node", "").replace("blade_state", "blade_state")
+        for k, v in params.items():
+            rospy.set_param(f"{ns}/{name}/{k}", v)
+        p = subprocess.run([node_binary(node), f"__ns:={ns}", f"__name:={name}"],
+                           capture_output=True, text=True, timeout=30)
+        out = p.stdout + p.stderr
+        self.assertEqual(p.returncode, 1, f"{node} {params}: exit {p.returncode}\n{out}")
+        for s in must_contain:
+            self.assertIn(s, out, f"{node} {params}: message lacks {s!r}:\n{out}")
+
+    def test_unknown_mount(self):
+        self.run_case("tractor_kinematics_node", {"mount": "semi"}, ["tractor_kinematics/mount", "semi"])
+
+    def test_rpm_not_a_number(self):
+        self.run_case("tractor_kinematics_node", {"rotor_rpm": "fast"}, ["rotor_rpm", "fast"])
+
+    def test_negative_rate(self):
+        self.run_case("tractor_kinematics_node", {"rate": -5.0}, ["tractor_kinematics/rate", "-5"])
+
+    def test_unknown_rotor_override(self):
+        self.run_case("tractor_kinematics_node", {"rotor_rpm_overrides": {"nope_joint": 100.0}},
+                      ["rotor_rpm_overrides", "nope_joint"])
+
+    def test_fix_input_needs_a_datum(self):
+        self.run_case("tractor_kinematics_node", {"input": "fix"}, ["datum_latitude"])
+
+    def test_missing_implement_urdf(self):
+        self.run_case("tractor_kinematics_node", {}, ["implement/robot_description"], implement=False)
+
+    def test_rotor_without_blades(self):
+        self.run_case("tractor_kinematics_node", {}, ["rotor_x_joint", "no blades"], implement=NO_BLADES)
+
+    def test_blade_state_bad_revolutions(self):
+        self.run_case("blade_state_node", {"marker_revolutions": 0.0}, ["marker_revolutions", "0"],
+                      tractor=False)
+
+    def test_blade_state_rotor_without_blades(self):
+        self.run_case("blade_state_node", {}, ["rotor_x_joint", "no blades"], implement=NO_BLADES,
+                      tractor=False)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("agri_machine_stack", "check_bad_config", BadConfig)

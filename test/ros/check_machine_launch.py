@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""rostest: a sim_<machine>.launch publishes tf for every blade, blade states consistent with
+tf, implement odometry, the hitch angle and diagnostics, with no NaN anywhere."""
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+from std_msgs.msg import Float64
+
+from agri_machine_stack.msg import BladeStateArray
+from ros_test_helpers import Collector, nan_fields
+
+
+class MachineLaunch(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("check_machine_launch")
+        cls.blades = Collector("/blade_states", BladeStateArray)
+        cls.odom = Collector("/implement/odom", Odometry)
+        cls.hitch = Collector("/implement/hitch_angle", Float64)
+        cls.diag = Collector("/diagnostics", DiagnosticArray)
+        cls.buffer = tf2_ros.Buffer(rospy.Duration(30))
+        cls.listener = tf2_ros.TransformListener(cls.buffer)
+        cls.blades.wait(1, 30)
+        time.sleep(rospy.get_param("~observe", 6.0))
+
+    def test_counts(self):
+        self.assertTrue(self.blades.msgs, "no /blade_states")
+        m = self.blades.msgs[-1]
+        self.assertEqual(len(m.rotors), rospy.get_param("~rotors"))
+        self.assertEqual(len(m.blades), rospy.get_param("~blades"))
+        self.assertEqual(m.header.frame_id, "odom")
+
+    def test_no_nan(self):
+        for topic in (self.blades, self.odom, self.hitch):
+            for m in topic.msgs:
+                self.assertEqual(nan_fields(m), [], f"NaN in {topic.sub.name}")
+
+    def test_blade_states_consistent_with_tf(self):
+        checked = 0
+        for m in self.blades.msgs[len(self.blades.msgs) // 2::25]:
+            for b in m.blades[:: max(1, len(m.blades) // 6)]:
+                try:
+                    t = self.buffer.lookup_transform("odom", b.blade, m.header.stamp, rospy.Duration(1.0))
+                except tf2_ros.TransformException as e:
+                    self.fail(f"no tf odom -> {b.blade} at {m.header.stamp.to_sec()}: {e}")
+                p = t.transform.translation
+                err = math.dist((p.x, p.y, p.z), (b.tip_position_odom.x, b.tip_position_odom.y,
+                                                  b.tip_position_odom.z))
+                self.assertLess(err, 1e-5, f"{b.blade} differs from tf by {err} m")
+                checked += 1
+        self.assertGreater(checked, 5)
+
+    def test_tf_chain(self):
+        for parent, child in (("odom", "base_link"), ("base_link", rospy.get_param("~hitch_link")),
+                              ("odom", "implement")):
+            self.assertTrue(self.buffer.can_transform(parent, child, rospy.Time(0), rospy.Duration(2)),
+                            f"no tf {parent} -> {child}")
+
+    def test_implement_odom_and_hitch_angle(self):
+        self.assertTrue(self.odom.msgs and self.hitch.msgs)
+        self.assertEqual(self.odom.msgs[-1].child_frame_id, "implement")
+        if rospy.get_param("~expect_articulation", False):
+            self.assertGreater(max(abs(h.data) for h in self.hitch.msgs), 1.0)  # degrees in the turn
+        else:
+            self.assertEqual(max(abs(h.data) for h in self.hitch.msgs), 0.0)
+
+    def test_diagnostics(self):
+        names = {s.name for a in self.diag.msgs for s in a.status}
+        self.assertTrue(any("kinematics" in n for n in names), names)
+        self.assertTrue(any("blade_states" in n for n in names), names)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("agri_machine_stack", "check_machine_launch", MachineLaunch)
