@@ -71,3 +71,10 @@ set_target_properties(agri PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PR
 if(CATKIN_ENABLE_TESTING)
   include(test/tests.cmake)
 endif()
+
+# ---- benchmarks (bench/run) ----------------------------------------------------------------
+find_package(benchmark REQUIRED)
+add_executable(blade_states_bench bench/blade_states_bench.cpp)
+target_link_libraries(blade_states_bench ams_core benchmark::benchmark)
+target_compile_definitions(blade_states_bench PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(blade_states_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
