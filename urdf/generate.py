@@ -80,6 +80,14 @@ def cyl(r, length):
     return f'<cylinder radius="{f(r)}" length="{f(length)}"/>'
 
 
+def implement_base(u, frame_geom, material, frame_origin, hitch_origin):
+    """The implement's frame (visual) and its coupling point implement_hitch."""
+    u.link("frame", frame_geom, material=material)
+    u.joint("frame_joint", "fixed", "implement", "frame", frame_origin)
+    u.link("implement_hitch", box(0.06, 0.06, 0.06), material="yellow")
+    u.joint("implement_hitch_joint", "fixed", "implement", "implement_hitch", hitch_origin)
+
+
 def wheel(u, name, parent, origin, radius, width, material="black"):
     """A ground-rolling wheel (continuous joint about y, collision cylinder gives radius)."""
     u.link(name, cyl(radius, width), rpy=(math.pi / 2, 0, 0), material=material,
@@ -157,11 +165,7 @@ VRT = dict(radius=0.10, blades_per_disc=2, edge=0.23, thickness=0.02, n_rotors=8
 def vrt():
     c = VRT
     u = Urdf("vrt", "implement", "VRT strip vertical rotary tiller (spec section 1.1)")
-    u.link("frame", box(0.3, 2.45, 0.15), material="red")
-    u.joint("frame_joint", "fixed", "implement", "frame", (0, 0, c["edge"] + 0.25))
-    u.link("implement_hitch", box(0.06, 0.06, 0.06), material="yellow")
-    u.joint("implement_hitch_joint", "fixed", "implement", "implement_hitch",
-            (c["hitch_ahead"], 0, 0.5))
+    implement_base(u, box(0.3, 2.45, 0.15), "red", (0, 0, c["edge"] + 0.25), (c["hitch_ahead"], 0, 0.5))
     n = c["n_rotors"]
     for j in range(n):
         y = (j - (n - 1) / 2) * c["spacing"]
@@ -194,11 +198,7 @@ PLOW = dict(n_ploughs=4, plough_spacing=0.50, coulter_radius=0.27, roll_radius=0
 def plow():
     c = PLOW
     u = Urdf("plow", "implement", "PLOW plough + rotary seedbed machine (spec sections 1.3, 2)")
-    u.link("frame", box(1.56, 2.5, 0.2), material="blue")
-    u.joint("frame_joint", "fixed", "implement", "frame", (0.3, 0, 0.9))
-    u.link("implement_hitch", box(0.06, 0.06, 0.06), material="yellow")
-    u.joint("implement_hitch_joint", "fixed", "implement", "implement_hitch",
-            (c["hitch_ahead"] + 0.9, 0, 0.5))
+    implement_base(u, box(1.56, 2.5, 0.2), "blue", (0.3, 0, 0.9), (c["hitch_ahead"] + 0.9, 0, 0.5))
     drop = c["plough_depth"] - c["roll_depth"]  # plough bottom below the roll tips
     for k in range(c["n_ploughs"]):
         y = (1.5 - k) * c["plough_spacing"]
@@ -236,11 +236,7 @@ CULT = dict(radius=0.227, discs_y=(0.2175, 0.055, -0.055, -0.2175), knives_per_d
 def cult():
     c = CULT
     u = Urdf("cult", "implement", "CULT powered potato cultivator rotor (spec section 1.2)")
-    u.link("frame", box(0.6, 0.6, 0.1), material="yellow")
-    u.joint("frame_joint", "fixed", "implement", "frame", (0, 0, 0.55))
-    u.link("implement_hitch", box(0.06, 0.06, 0.06), material="yellow")
-    u.joint("implement_hitch_joint", "fixed", "implement", "implement_hitch",
-            (c["hitch_ahead"], 0, 0.5))
+    implement_base(u, box(0.6, 0.6, 0.1), "yellow", (0, 0, 0.55), (c["hitch_ahead"], 0, 0.5))
     blades = []
     for d, y in enumerate(c["discs_y"]):
         for k in range(c["knives_per_disc"]):
@@ -270,11 +266,7 @@ PLANT = dict(rotor_radius=0.36, starts=3, tooth_rows=4, tooth_row_pitch=0.09,
 def plant():
     c = PLANT
     u = Urdf("plant", "implement", "PLANT corn-soybean strip planter (spec section 3)")
-    u.link("frame", box(0.3, 2.8, 0.15), material="green")
-    u.joint("frame_joint", "fixed", "implement", "frame", (0.9, 0, 0.8))
-    u.link("implement_hitch", box(0.06, 0.06, 0.06), material="yellow")
-    u.joint("implement_hitch_joint", "fixed", "implement", "implement_hitch",
-            (c["tongue"], 0, 0.45))
+    implement_base(u, box(0.3, 2.8, 0.15), "green", (0.9, 0, 0.8), (c["tongue"], 0, 0.45))
     r = c["rotor_radius"]
     for k, (crop, y) in enumerate(c["rows"]):
         n = k + 1

@@ -5,19 +5,11 @@
 namespace agri_machine_stack {
 namespace ros_io {
 namespace {
-geometry_msgs::Point point(const Eigen::Vector3d& v) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
+geometry_msgs::Point point(const Eigen::Vector3d& v) { return tf2::toMsg(v); }
 geometry_msgs::Vector3 vec(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
+  geometry_msgs::Vector3 out;
+  tf2::toMsg(v, out);
+  return out;
 }
 uint8_t axisKind(machine::AxisKind k) {
   switch (k) {
