@@ -40,10 +40,18 @@ add_library(ams_core
   src/blades/cycloid.cpp
   src/blades/blade_kinematics.cpp
   src/blades/blade_calculator.cpp
-  src/blades/trochoid_trail.cpp)
-target_include_directories(ams_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+  src/blades/trochoid_trail.cpp
+  src/io/csv_table.cpp
+  src/doe/model_terms.cpp
+  src/doe/regression.cpp
+  src/doe/designs.cpp
+  src/doe/desirability.cpp
+  src/doe/fitted_model.cpp
+  src/doe/categorical_anova.cpp)
+target_include_directories(ams_core PUBLIC include)
+target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json yaml-cpp nlopt)
 
 # ---- ROS wrappers -------------------------------------------------------------------------
 add_library(ams_ros
@@ -62,9 +70,11 @@ foreach(node tractor_kinematics_node blade_state_node)
 endforeach()
 
 # ---- command line -------------------------------------------------------------------------
-add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp)
+add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
+  src/cli/doe_report.cpp)
 target_include_directories(agri PRIVATE include)
 target_link_libraries(agri ams_core CLI11::CLI11)
+target_compile_definitions(agri PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(agri PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 
 # ---- tests --------------------------------------------------------------------------------

@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
   CLI::App app{"agri: tillage and seeding machine calculators of agri_machine_stack"};
   app.require_subcommand(1);
   agri_machine_stack::cli::addBladeCommand(app);
+  agri_machine_stack::cli::addDoeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,8 @@ namespace cli {
 
 /// Registers `agri blade ...` on the app.
 void addBladeCommand(CLI::App& app);
+/// Registers `agri doe design|fit|anova|optimize|sweep`.
+void addDoeCommand(CLI::App& app);
 
 }  // namespace cli
 }  // namespace agri_machine_stack
