@@ -47,7 +47,9 @@ add_library(ams_core
   src/doe/designs.cpp
   src/doe/desirability.cpp
   src/doe/fitted_model.cpp
-  src/doe/categorical_anova.cpp)
+  src/doe/categorical_anova.cpp
+  src/doe/sweep_runner.cpp
+  src/doe/scenario.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
@@ -71,7 +73,7 @@ endforeach()
 
 # ---- command line -------------------------------------------------------------------------
 add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
-  src/cli/doe_report.cpp)
+  src/cli/doe_report.cpp src/cli/sweep_command.cpp)
 target_include_directories(agri PRIVATE include)
 target_link_libraries(agri ams_core CLI11::CLI11)
 target_compile_definitions(agri PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,7 +4,7 @@ set(AMS_UNIT_TESTS
   test_machine_description test_tractor_implement_model test_joint_integrator
   test_enu_converter test_cycloid test_blade_kinematics test_blade_calculator
   test_trochoid_trail test_csv_table test_model_terms test_regression test_designs
-  test_desirability test_categorical_anova test_fitted_model)
+  test_desirability test_categorical_anova test_fitted_model test_sweep_runner test_scenario)
 foreach(t ${AMS_UNIT_TESTS})
   catkin_add_gtest(${t} test/unit/${t}.cpp)
   target_link_libraries(${t} ams_core GTest::gtest_main)
@@ -12,3 +12,8 @@ foreach(t ${AMS_UNIT_TESTS})
 endforeach()
 
 include(test/rostests.cmake)
+
+# The agri command line end to end (JSON outputs and failure messages).
+add_test(NAME agri_cli COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/cli/test_agri_cli.py)
+set_tests_properties(agri_cli PROPERTIES ENVIRONMENT
+  "AGRI=${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/agri;AMS_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 300)

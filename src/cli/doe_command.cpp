@@ -97,7 +97,10 @@ struct FitOptions {
 std::vector<std::string> defaultFactors(const io::CsvTable& t, const std::string& response) {
   std::vector<std::string> f;
   for (const auto& h : t.header) {
-    if (h != response && h != "run" && h != "order" && h != "std_order") f.push_back(h);
+    if (h != response && h != "run" && h != "order" && h != "std_order" && h != "status" &&
+        h != "error" && (h.size() < 6 || h.substr(h.size() - 6) != "_coded")) {
+      f.push_back(h);
+    }
   }
   return f;
 }
@@ -113,8 +116,27 @@ void loadData(const io::CsvTable& t, const std::vector<std::string>& factors,
   y = Eigen::Map<const Eigen::VectorXd>(yv.data(), static_cast<Eigen::Index>(yv.size()));
 }
 
+/// Rows of a sweep's responses CSV whose status is not ok are left out, and said so.
+io::CsvTable okRows(io::CsvTable t) {
+  if (!t.hasColumn("status")) return t;
+  const size_t c = t.column("status");
+  io::CsvTable kept = t;
+  kept.rows.clear();
+  kept.lines.clear();
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.rows[r][c] == "ok") {
+      kept.rows.push_back(t.rows[r]);
+      kept.lines.push_back(t.lines[r]);
+    } else {
+      std::cerr << "agri doe: " << t.source << ":" << t.lines[r] << ": left out (status "
+                << t.rows[r][c] << ")\n";
+    }
+  }
+  return kept;
+}
+
 void runFit(const FitOptions& o) {
-  const io::CsvTable t = io::readCsv(o.csv);
+  const io::CsvTable t = okRows(io::readCsv(o.csv));
   t.column(o.response);
   const auto factors = o.factors.empty() ? defaultFactors(t, o.response) : splitList(o.factors);
   Eigen::MatrixXd x;
@@ -372,6 +394,8 @@ void addDoeCommand(CLI::App& app) {
   os->add_option("--keep", op->keep, "distinct optima to report (default 5)");
   os->add_flag("--json", op->json, "print JSON");
   os->callback([op]() { runOptimize(*op); });
+
+  addSweepCommands(app, *doe);
 }
 
 }  // namespace cli

@@ -64,6 +64,7 @@ FittedModel makeFittedModel(const FitResult& fit, const Eigen::MatrixXd& x,
 
 void saveFittedModel(const FittedModel& m, const std::string& path) {
   YAML::Emitter e;
+  e.SetDoublePrecision(12);
   e << YAML::BeginMap;
   e << YAML::Comment("agri_machine_stack fitted response model (agri doe fit --export)");
   e << YAML::Key << "response" << YAML::Value << m.response;

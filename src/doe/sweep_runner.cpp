@@ -1,0 +1,195 @@
+#include "agri_machine_stack/doe/sweep_runner.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "agri_machine_stack/doe/model_terms.hpp"
+
+extern char** environ;
+
+namespace agri_machine_stack {
+namespace doe {
+namespace {
+
+std::string pointDir(const SweepOptions& o, int index) {
+  return o.work_dir + "/point_" + std::to_string(index);
+}
+
+void makeDirs(const std::string& path) {
+  std::string cur;
+  std::stringstream ss(path);
+  std::string part;
+  if (!path.empty() && path[0] == '/') cur = "/";
+  while (std::getline(ss, part, '/')) {
+    if (part.empty()) continue;
+    cur += part + "/";
+    if (mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST) {
+      throw DoeError(cur + ": cannot create folder");
+    }
+  }
+}
+
+bool readOutcome(const std::string& dir, PointOutcome& out) {
+  std::ifstream f(dir + "/result.json");
+  if (!f) return false;
+  try {
+    const auto j = nlohmann::json::parse(f);
+    if (j.value("status", "") != "ok") return false;
+    for (const auto& kv : j.at("responses").items()) out.responses[kv.key()] = kv.value().get<double>();
+    out.ok = true;
+    return true;
+  } catch (const std::exception&) {
+    return false;  // a half-written result counts as not done
+  }
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+pid_t spawnPoint(const SweepOptions& o, const SweepPoint& p) {
+  const std::string dir = pointDir(o, p.index);
+  makeDirs(dir);
+  std::remove((dir + "/result.json").c_str());
+  {
+    std::ofstream y(dir + "/point.yaml");
+    y << "# design row " << p.index << "\n";
+    for (const auto& kv : p.values) y << kv.first << ": " << kv.second << "\n";
+  }
+  std::vector<std::string> args{o.executable, "scenario", "run", o.scenario, "--point",
+                                dir + "/point.yaml", "--out", dir + "/result.json"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = dir + "/log.txt";
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, o.executable.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw DoeError(o.executable + ": cannot start (" + std::to_string(rc) + ")");
+  return pid;
+}
+
+}  // namespace
+
+std::vector<SweepPoint> readSweepPoints(const io::CsvTable& design, const SweepOptions& opt) {
+  std::vector<std::string> cols;
+  for (const auto& h : design.header) {
+    const bool coded_copy = h.size() > 6 && h.compare(h.size() - 6, 6, "_coded") == 0;
+    if (!coded_copy &&
+        std::find(opt.skip_columns.begin(), opt.skip_columns.end(), h) == opt.skip_columns.end()) {
+      cols.push_back(h);
+    }
+  }
+  if (cols.empty()) throw DoeError(design.source + ": no parameter columns");
+  std::vector<SweepPoint> pts(design.rows.size());
+  for (const auto& c : cols) {
+    const auto v = design.numbers(c);
+    for (size_t i = 0; i < v.size(); ++i) pts[i].values[c] = v[i];
+  }
+  for (size_t i = 0; i < pts.size(); ++i) pts[i].index = static_cast<int>(i) + 1;
+  if (pts.empty()) throw DoeError(design.source + ": no design points");
+  return pts;
+}
+
+std::vector<PointOutcome> runSweep(const std::vector<SweepPoint>& points, const SweepOptions& o,
+                                   bool progress) {
+  if (o.jobs < 1) throw DoeError("--jobs must be >= 1");
+  makeDirs(o.work_dir);
+  std::vector<PointOutcome> out(points.size());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < points.size(); ++i) {
+    out[i].index = points[i].index;
+    if (readOutcome(pointDir(o, points[i].index), out[i])) {
+      out[i].reused = true;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  if (progress) {
+    std::cerr << "[sweep] " << points.size() << " points, " << points.size() - todo.size()
+              << " already done, running " << todo.size() << " on " << o.jobs << " jobs\n";
+  }
+  std::map<pid_t, size_t> running;
+  size_t next = 0, done = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < o.jobs) {
+      const size_t i = todo[next++];
+      running[spawnPoint(o, points[i])] = i;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const size_t i = it->second;
+    running.erase(it);
+    const std::string dir = pointDir(o, points[i].index);
+    const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!exited_ok || !readOutcome(dir, out[i])) {
+      std::string err = readText(dir + "/log.txt");
+      while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+      const auto nl = err.find_last_of('\n');
+      if (nl != std::string::npos) err = err.substr(nl + 1);  // the last line says why
+      if (err.empty()) {
+        err = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                  : "exit status " + std::to_string(WEXITSTATUS(status));
+      }
+      out[i].ok = false;
+      out[i].error = err;
+    }
+    ++done;
+    if (progress) {
+      std::cerr << "[sweep] point " << points[i].index << " " << (out[i].ok ? "ok" : "FAILED: " + out[i].error)
+                << " (" << done << "/" << todo.size() << ")\n";
+    }
+  }
+  return out;
+}
+
+void writeResponses(const std::string& path, const std::vector<SweepPoint>& points,
+                    const std::vector<PointOutcome>& outcomes) {
+  std::set<std::string> responses;
+  for (const auto& o : outcomes) {
+    for (const auto& kv : o.responses) responses.insert(kv.first);
+  }
+  std::ofstream f(path);
+  if (!f) throw DoeError(path + ": cannot write");
+  f << "run";
+  for (const auto& kv : points.front().values) f << "," << kv.first;
+  for (const auto& r : responses) f << "," << r;
+  f << ",status,error\n";
+  f.precision(10);
+  for (size_t i = 0; i < points.size(); ++i) {
+    f << points[i].index;
+    for (const auto& kv : points[i].values) f << "," << kv.second;
+    for (const auto& r : responses) {
+      f << ",";
+      auto it = outcomes[i].responses.find(r);
+      if (outcomes[i].ok && it != outcomes[i].responses.end()) f << it->second;
+    }
+    std::string e = outcomes[i].error;
+    std::replace(e.begin(), e.end(), '"', '\'');
+    f << "," << (outcomes[i].ok ? "ok" : "failed") << ",\"" << e << "\"\n";
+  }
+}
+
+}  // namespace doe
+}  // namespace agri_machine_stack

@@ -1,0 +1,180 @@
+#!/usr/bin/python3
+"""End-to-end tests of the `agri` command line (blade, doe design/fit/anova/optimize/sweep):
+JSON outputs against the spec and hand calculations, and every failure path's message."""
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+AGRI = os.environ.get("AGRI", "agri")
+SRC = os.environ.get("AMS_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BBD = os.path.join(SRC, "test", "data", "vrt_bbd.csv")
+
+
+def agri(*args, ok=True):
+    p = subprocess.run([AGRI, *args], capture_output=True, text=True, timeout=120)
+    if ok and p.returncode != 0:
+        raise AssertionError(f"agri {' '.join(args)} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+class Cli(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def path(self, name, text=None):
+        p = os.path.join(self.tmp, name)
+        if text is not None:
+            with open(p, "w") as f:
+                f.write(text)
+        return p
+
+    def fails_with(self, args, *needles):
+        p = agri(*args, ok=False)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        for n in needles:
+            self.assertIn(n, p.stderr + p.stdout)
+
+    # ------------------------------------------------------------------ blade
+    def test_blade_vrt_optimum(self):
+        j = json.loads(agri("blade", "--axis", "vertical", "--radius", "0.1", "--blades", "2",
+                            "--speed", "1.09", "--rpm", "281.5", "--json").stdout)
+        self.assertAlmostEqual(j["cutting_pitch_m"], 30 * 1.09 / 281.5, places=9)
+        w = 281.5 * math.pi / 30
+        self.assertAlmostEqual(j["speed_ratio"], 0.1 * w / 1.09, places=9)
+        self.assertAlmostEqual(j["tip_speed_max_mps"], 0.1 * w + 1.09, places=9)
+
+    def test_blade_urdf_rotor_and_errors(self):
+        j = json.loads(agri("blade", "--urdf", os.path.join(SRC, "urdf", "cult.urdf"), "--rotor",
+                            "rotor_cult_joint", "--speed", "0.75", "--rpm", "275", "--depth", "0.18",
+                            "--json").stdout)
+        self.assertEqual(j["blades_per_disc"], 4)
+        self.assertAlmostEqual(j["radius_m"], 0.227, places=9)
+        self.fails_with(["blade", "--urdf", os.path.join(SRC, "urdf", "cult.urdf"), "--rotor", "nope",
+                         "--speed", "1", "--rpm", "1"], "nope", "rotor_cult_joint")
+        self.fails_with(["blade", "--axis", "vertical", "--radius", "0.1", "--blades", "2",
+                         "--speed", "-1", "--rpm", "100"], "--speed")
+
+    # ------------------------------------------------------------------ doe
+    def test_fit_json_reproduces_the_published_anova(self):
+        j = json.loads(agri("doe", "fit", BBD, "--response", "Y1", "--factors", "X1,X2,X3",
+                            "--model", "quadratic", "--json").stdout)
+        rows = {r["source"]: r for r in j["anova"]}
+        self.assertAlmostEqual(rows["model"]["ss"], 672.68, delta=0.005)
+        self.assertAlmostEqual(rows["model"]["f"], 14.94, delta=0.005)
+        self.assertAlmostEqual(rows["lack_of_fit"]["p"], 0.6896, delta=0.00005)
+        self.assertAlmostEqual(rows["pure_error"]["ss"], 25.17, delta=0.005)
+        self.assertIsNone(rows["total"]["f"])
+        for key in ("coefficients", "anova", "r2", "r2_adj", "r2_pred"):
+            self.assertIn(key, j)
+        self.assertIn("X1*X2", j["coefficients"])
+        self.assertIn("X3^2", j["coefficients"])
+        pruned = json.loads(agri("doe", "fit", BBD, "--response", "Y2", "--factors", "X1,X2,X3",
+                                 "--prune", "0.05", "--json").stdout)
+        self.assertEqual(pruned["removed_terms"], ["X2*X3"])
+        self.assertAlmostEqual(pruned["coefficients"]["X1^2"], 0.84, delta=0.01)
+
+    def test_fit_terms_plots_and_report(self):
+        out = os.path.join(self.tmp, "plots")
+        md = agri("doe", "fit", BBD, "--response", "Y1", "--factors", "X1,X2,X3", "--terms",
+                  "X1,X2,X3,X1*X2,X2*X3,X1^2,X2^2,X3^2", "--plots", out).stdout
+        self.assertIn("| model | 672.19 | 8 |", md)
+        for pair in ("X1_X2", "X1_X3", "X2_X3"):
+            self.assertTrue(os.path.getsize(os.path.join(out, f"Y1_{pair}.png")) > 1000)
+
+    def test_optimize_lands_near_the_published_optimum(self):
+        y1, y2 = self.path("y1.yaml"), self.path("y2.yaml")
+        for resp, path in (("Y1", y1), ("Y2", y2)):
+            agri("doe", "fit", BBD, "--response", resp, "--factors", "X1,X2,X3", "--prune", "0.05",
+                 "--coded-ranges", "X1=0.9:1.5,X2=180:300,X3=5:15", "--export", path)
+        best = json.loads(agri("doe", "optimize", "--goal", f"{y1}:max", "--goal", f"{y2}:min",
+                               "--json").stdout)[0]
+        self.assertAlmostEqual(best["factors"]["X1"], 1.09, delta=0.03)
+        self.assertAlmostEqual(best["factors"]["X2"], 280, delta=15)
+        self.assertAlmostEqual(best["factors"]["X3"], 7.0, delta=1.0)
+        self.assertGreaterEqual(best["responses"]["Y1"], 81.5)
+        self.assertLessEqual(best["responses"]["Y2"], 8.8)
+        fixed = json.loads(agri("doe", "optimize", "--goal", f"{y1}:max", "--goal", f"{y2}:min",
+                                "--fix", "X3=15", "--json").stdout)[0]
+        self.assertAlmostEqual(fixed["factors"]["X3"], 15.0, delta=1e-6)
+        self.fails_with(["doe", "optimize", "--goal", f"{y1}:max", "--fix", "X3=20"],
+                        "X3=20", "outside the fitted region")
+
+    def test_design_sheets(self):
+        out = self.path("bbd.csv")
+        agri("doe", "design", "--type", "bbd", "--factors", "X1=0.9:1.5,X2=180:300,X3=5:15",
+             "--centre", "5", "--out", out)
+        with open(out) as f:
+            lines = f.read().strip().split("\n")
+        self.assertEqual(len(lines), 18)
+        self.assertEqual(lines[1], "1,1,0.9,180,10,-1,-1,0")  # spec 6 run 1
+        a = agri("doe", "design", "--type", "ccd", "--factors", "a=0:1,b=0:1", "--centre", "8",
+                 "--seed", "5").stdout
+        b = agri("doe", "design", "--type", "ccd", "--factors", "a=0:1,b=0:1", "--centre", "8",
+                 "--seed", "5").stdout
+        self.assertEqual(a, b)
+        self.assertEqual(len(a.strip().split("\n")), 17)
+        self.fails_with(["doe", "design", "--type", "bbd", "--factors", "a=1:0,b=0:1,c=0:1"], "low must be < high")
+
+    def test_anova_on_categorical_factors_by_hand(self):
+        csv = self.path("oa.csv", "A,B,y\na,x,1\na,y,3\nb,x,5\nb,y,11\n")
+        j = json.loads(agri("doe", "anova", csv, "--response", "y", "--categorical", "A,B", "--json").stdout)
+        rows = {r["source"]: r for r in j["anova"]}
+        self.assertAlmostEqual(rows["A"]["ss"], 36.0)
+        self.assertAlmostEqual(rows["B"]["ss"], 16.0)
+        self.assertAlmostEqual(rows["A"]["f"], 9.0)
+        self.fails_with(["doe", "anova", csv, "--response", "y", "--categorical", "A,B",
+                         "--interactions", "A*C"], "A*C")
+
+    def test_bad_csv_inputs_name_row_and_column(self):
+        missing = self.path("missing.csv", "x,y\n1,2\n2,\n3,5\n4,4\n")
+        self.fails_with(["doe", "fit", missing, "--response", "y", "--model", "linear"],
+                        "missing.csv:3", '"y" is empty')
+        text = self.path("text.csv", "x,y\n1,2\nabc,3\n3,5\n4,4\n")
+        self.fails_with(["doe", "fit", text, "--response", "y", "--model", "linear"],
+                        "text.csv:3", '"x" holds "abc"')
+        few = self.path("few.csv", "x,y\n1,2\n2,3\n3,5\n")
+        self.fails_with(["doe", "fit", few, "--response", "y", "--model", "quadratic"], "too few runs")
+        alias = self.path("alias.csv", "a,b,y\n0,0,1\n1,2,2\n2,4,3\n3,6,5\n4,8,4\n")
+        self.fails_with(["doe", "fit", alias, "--response", "y", "--model", "linear"], "rank deficient")
+        const = self.path("const.csv", "x,y\n1,2\n2,2\n3,2\n4,2\n")
+        self.fails_with(["doe", "fit", const, "--response", "y", "--model", "linear"], '"y" is constant')
+        box = self.path("box.csv", "x,y\n-1,2\n0,3\n7,5\n1,4\n")
+        self.fails_with(["doe", "fit", box, "--response", "y", "--model", "linear", "--coded-ranges",
+                         "x=0:10"], "box.csv:4", '"x" = 7', "outside the coded design box")
+        self.fails_with(["doe", "fit", BBD, "--response", "Y9"], "no column \"Y9\"")
+
+    def test_sweep_with_a_response_surface_scenario(self):
+        y1 = self.path("y1.yaml")
+        agri("doe", "fit", BBD, "--response", "Y1", "--factors", "X1,X2,X3", "--prune", "0.05",
+             "--coded-ranges", "X1=0.9:1.5,X2=180:300,X3=5:15", "--export", y1)
+        # The design's columns speed and rpm map onto the model's factors X1 and X2.
+        scen = self.path("scenario.yaml", "type: response_surface\n"
+                         "parameters: {X1: 1.2, X2: 240, X3: 10}\n"
+                         "map: {speed: X1, rpm: X2}\nresponses: {Y1: y1.yaml}\n")
+        design = self.path("design.csv", "run,speed,rpm,X3\n1,1.09,281.5,6.89\n2,1.2,240,10\n3,2.5,240,10\n")
+        out = self.path("responses.csv")
+        p = agri("doe", "sweep", design, "--scenario", scen, "--jobs", "2", "--out", out)
+        self.assertIn("2 ok, 1 failed", p.stderr)
+        with open(out) as f:
+            rows = list(csv.reader(f))
+        header = rows[0]
+        r1 = dict(zip(header, rows[1]))
+        # Eq (9) at the published optimum gives 81.86 (hand-checked in test_desirability).
+        self.assertAlmostEqual(float(r1["Y1"]), 81.86, delta=0.05)
+        self.assertAlmostEqual(float(dict(zip(header, rows[2]))["Y1"]), 79.52, delta=1e-6)  # centre
+        self.assertEqual(dict(zip(header, rows[3]))["status"], "failed")
+        self.assertIn("outside the fitted region", rows[3][-1])
+        again = agri("doe", "sweep", design, "--scenario", scen, "--jobs", "2", "--out", out)
+        self.assertIn("2 already done, running 1", again.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)

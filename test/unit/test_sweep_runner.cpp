@@ -1,0 +1,97 @@
+// The sweep runner with a stand-in point program (a shell script), so that failures,
+// parallel jobs and resuming are checked without any simulator.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <fstream>
+
+#include "agri_machine_stack/doe/model_terms.hpp"
+#include "agri_machine_stack/doe/sweep_runner.hpp"
+
+using namespace agri_machine_stack;
+
+namespace {
+// Reads x from point.yaml, writes y = 2x + 1; fails for x = 3; counts its runs.
+const char* kFake = R"(#!/bin/sh
+point="$5"; out="$7"; dir=$(dirname "$out")
+x=$(sed -n 's/^x: //p' "$point")
+echo run >> "$dir/../runs.log"
+sleep 0.2
+if [ "$x" = "3" ]; then echo "x = 3 is not allowed" >&2; exit 3; fi
+y=$(awk "BEGIN{print 2*$x+1}")
+printf '{"status": "ok", "responses": {"y": %s}}\n' "$y" > "$out"
+)";
+
+std::string setup(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/" + name;
+  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+  std::ofstream(dir + "/fake.sh") << kFake;
+  chmod((dir + "/fake.sh").c_str(), 0755);
+  std::ofstream(dir + "/design.csv") << "run,x,x_coded\n1,1,-1\n2,2,0\n3,3,1\n4,4,1\n";
+  return dir;
+}
+
+int countRuns(const std::string& work) {
+  std::ifstream f(work + "/runs.log");
+  int n = 0;
+  std::string line;
+  while (std::getline(f, line)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST(SweepRunner, RecordsFailuresAndRunsTheRest) {
+  const std::string dir = setup("sweep_fail");
+  doe::SweepOptions o;
+  o.scenario = dir + "/scenario.yaml";
+  o.work_dir = dir + "/work";
+  o.jobs = 2;
+  o.executable = dir + "/fake.sh";
+  const auto pts = doe::readSweepPoints(io::readCsv(dir + "/design.csv"), o);
+  ASSERT_EQ(pts.size(), 4u);
+  EXPECT_EQ(pts[0].values.count("x_coded"), 0u);  // coded copies are not parameters
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto out = doe::runSweep(pts, o, false);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(wall, 4 * 0.2 * 0.95 + 0.3);  // two at a time, not one after another
+  EXPECT_TRUE(out[0].ok && out[1].ok && out[3].ok);
+  EXPECT_DOUBLE_EQ(out[1].responses.at("y"), 5.0);
+  EXPECT_FALSE(out[2].ok);
+  EXPECT_EQ(out[2].error, "x = 3 is not allowed");
+  doe::writeResponses(dir + "/responses.csv", pts, out);
+  const auto t = io::readCsv(dir + "/responses.csv");
+  EXPECT_EQ(t.rows[2][t.column("status")], "failed");
+  EXPECT_EQ(t.rows[3][t.column("y")], "9");
+}
+
+TEST(SweepRunner, ResumesWithoutRerunningCompletedPoints) {
+  const std::string dir = setup("sweep_resume");
+  doe::SweepOptions o;
+  o.scenario = dir + "/scenario.yaml";
+  o.work_dir = dir + "/work";
+  o.jobs = 1;
+  o.executable = dir + "/fake.sh";
+  const auto pts = doe::readSweepPoints(io::readCsv(dir + "/design.csv"), o);
+  // First pass over the first two points only, as if interrupted there.
+  doe::runSweep({pts[0], pts[1]}, o, false);
+  EXPECT_EQ(countRuns(o.work_dir), 2);
+  const auto out = doe::runSweep(pts, o, false);
+  EXPECT_TRUE(out[0].reused && out[1].reused);
+  EXPECT_FALSE(out[3].reused);
+  // Points 3 and 4 ran; 1 and 2 did not run again. The failed point 3 runs again next time.
+  EXPECT_EQ(countRuns(o.work_dir), 4);
+  doe::runSweep(pts, o, false);
+  EXPECT_EQ(countRuns(o.work_dir), 5);
+}
+
+TEST(SweepRunner, BadDesigns) {
+  const std::string dir = setup("sweep_bad");
+  std::ofstream(dir + "/bad.csv") << "run,x\n1,abc\n";
+  doe::SweepOptions o;
+  EXPECT_THROW(doe::readSweepPoints(io::readCsv(dir + "/bad.csv"), o), io::CsvError);
+  std::ofstream(dir + "/empty.csv") << "run,x\n";
+  EXPECT_THROW(doe::readSweepPoints(io::readCsv(dir + "/empty.csv"), o), doe::DoeError);
+  o.jobs = 0;
+  EXPECT_THROW(doe::runSweep({}, o, false), doe::DoeError);
+}
