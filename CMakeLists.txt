@@ -22,7 +22,8 @@ find_package(yaml-cpp REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
-add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg)
+add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg
+  OperatingPointRecommendation.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -49,7 +50,8 @@ add_library(ams_core
   src/doe/fitted_model.cpp
   src/doe/categorical_anova.cpp
   src/doe/sweep_runner.cpp
-  src/doe/scenario.cpp)
+  src/doe/scenario.cpp
+  src/doe/operating_point_advisor.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
@@ -61,12 +63,13 @@ add_library(ams_ros
   src/ros/blades_ros_converter.cpp
   src/ros/param_reader.cpp
   src/ros/tractor_kinematics.cpp
-  src/ros/blade_state_publisher.cpp)
+  src/ros/blade_state_publisher.cpp
+  src/ros/operating_point_advisor_node.cpp)
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-foreach(node tractor_kinematics_node blade_state_node)
+foreach(node tractor_kinematics_node blade_state_node operating_point_advisor_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} ams_ros)
 endforeach()

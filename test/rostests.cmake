@@ -2,8 +2,9 @@
 set(AMS_ROS_ENV ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ROS_HOSTNAME=localhost
     AMS_DEVEL_LIB=${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/ros_home)
-foreach(t sim_vrt sim_plow sim_cult sim_plant bad_config bad_input fix_input)
-  add_rostest(test/ros/${t}.test DEPENDENCIES tractor_kinematics_node blade_state_node)
+foreach(t sim_vrt sim_plow sim_cult sim_plant bad_config bad_input fix_input advisor)
+  add_rostest(test/ros/${t}.test
+              DEPENDENCIES tractor_kinematics_node blade_state_node operating_point_advisor_node)
 endforeach()
 add_test(NAME bag_roundtrip
          COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/bag_roundtrip.sh

@@ -76,6 +76,34 @@ class BadConfig(unittest.TestCase):
     def test_rotor_without_blades(self):
         self.run_case("tractor_kinematics_node", {}, ["rotor_x_joint", "no blades"], implement=NO_BLADES)
 
+    def advisor_case(self, params, must_contain):
+        BadConfig.count += 1
+        ns = f"/bad_case_{BadConfig.count}"
+        for k, v in params.items():
+            rospy.set_param(f"{ns}/operating_point_advisor/{k}", v)
+        p = subprocess.run([node_binary("operating_point_advisor_node"), f"__ns:={ns}",
+                            "__name:=operating_point_advisor"], capture_output=True, text=True, timeout=30)
+        out = p.stdout + p.stderr
+        self.assertEqual(p.returncode, 1, out)
+        for s in must_contain:
+            self.assertIn(s, out)
+
+    def test_advisor_without_models(self):
+        self.advisor_case({}, ["operating_point_advisor/models"])
+
+    def test_advisor_unknown_goal(self):
+        f = os.path.join(PKG, "config", "advisor", "vrt_y1.yaml")
+        self.advisor_case({"models": [{"file": f, "goal": "best"}]}, ["models[0].goal", "best"])
+
+    def test_advisor_missing_model_file(self):
+        self.advisor_case({"models": [{"file": "/nonexistent/y.yaml", "goal": "maximize"}]},
+                          ["/nonexistent/y.yaml"])
+
+    def test_advisor_unknown_condition(self):
+        f = os.path.join(PKG, "config", "advisor", "vrt_y1.yaml")
+        self.advisor_case({"models": [{"file": f, "goal": "maximize"}], "conditions": {"X9": 1.0}},
+                          ["conditions", "X9"])
+
     def test_blade_state_bad_revolutions(self):
         self.run_case("blade_state_node", {"marker_revolutions": 0.0}, ["marker_revolutions", "0"],
                       tractor=False)

@@ -23,7 +23,7 @@ TEST(FittedModel, ExportImportPredictsInRealUnits) {
   EXPECT_NEAR(back.region_lo[0], 0.9, 1e-12);
   EXPECT_NEAR(back.region_hi[0], 1.5, 1e-12);
   const double real = 1.35;  // u = 0.5
-  EXPECT_NEAR(back.predictReal(&real), m.predictReal(&real), 1e-12);
+  EXPECT_NEAR(back.predictReal(&real), m.predictReal(&real), 1e-9);  // 12 digits in YAML
   EXPECT_NEAR(back.predictReal(&real), 1 + 1 + 0.75, 2e-3);
   const double outside = 1.6;
   EXPECT_FALSE(back.insideRegion(&outside));
