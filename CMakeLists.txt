@@ -51,7 +51,11 @@ add_library(ams_core
   src/doe/categorical_anova.cpp
   src/doe/sweep_runner.cpp
   src/doe/scenario.cpp
-  src/doe/operating_point_advisor.cpp)
+  src/doe/operating_point_advisor.cpp
+  src/quality/seed_spacing.cpp
+  src/quality/seedbed_indices.cpp
+  src/planter/seed_meter.cpp
+  src/planter/row_unit_simulator.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
