@@ -80,7 +80,7 @@ endforeach()
 
 # ---- command line -------------------------------------------------------------------------
 add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
-  src/cli/doe_report.cpp src/cli/sweep_command.cpp)
+  src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp)
 target_include_directories(agri PRIVATE include)
 target_link_libraries(agri ams_core CLI11::CLI11)
 target_compile_definitions(agri PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

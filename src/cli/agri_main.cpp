@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   agri_machine_stack::cli::addBladeCommand(app);
   agri_machine_stack::cli::addDoeCommand(app);
+  agri_machine_stack::cli::addQualityCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

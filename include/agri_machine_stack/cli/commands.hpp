@@ -10,6 +10,8 @@ namespace cli {
 void addBladeCommand(CLI::App& app);
 /// Registers `agri doe design|fit|anova|optimize|sweep`.
 void addDoeCommand(CLI::App& app);
+/// Registers `agri spacing`, `agri profile`, `agri meter`.
+void addQualityCommands(CLI::App& app);
 /// Registers `agri doe sweep` (on doe) and `agri scenario run` (on app).
 void addSweepCommands(CLI::App& app, CLI::App& doe);
 
