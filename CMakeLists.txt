@@ -23,7 +23,8 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
 add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg
-  OperatingPointRecommendation.msg)
+  OperatingPointRecommendation.msg SeedDrop.msg SpacingFigures.msg RowUniformity.msg
+  SeedingUniformity.msg SeedSpacing.msg FertilizerRate.msg StrawCounts.msg SeedbedQuality.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -54,6 +55,7 @@ add_library(ams_core
   src/doe/operating_point_advisor.cpp
   src/quality/seed_spacing.cpp
   src/quality/seedbed_indices.cpp
+  src/quality/seeding_monitor.cpp
   src/planter/seed_meter.cpp
   src/planter/row_unit_simulator.cpp)
 target_include_directories(ams_core PUBLIC include)

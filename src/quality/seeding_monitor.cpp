@@ -1,0 +1,171 @@
+#include "agri_machine_stack/quality/seeding_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace agri_machine_stack {
+namespace quality {
+
+SeedingMonitor::SeedingMonitor(const MonitorConfig& cfg) : cfg_(cfg) {
+  if (cfg.rows.empty()) throw QualityError("the seeding monitor needs at least one row");
+  for (const auto& r : cfg.rows) {
+    if (!(r.nominal_spacing > 0.0)) {
+      throw QualityError("row " + std::to_string(r.row) + ": nominal spacing must be > 0 m");
+    }
+    if (rows_.count(r.row)) throw QualityError("row " + std::to_string(r.row) + " is listed twice");
+    rows_[r.row].cfg = r;
+  }
+  if (cfg.window_spacings < 2) throw QualityError("window_spacings must be >= 2");
+}
+
+void SeedingMonitor::reset() {
+  for (auto& kv : rows_) {
+    const MonitorRowConfig c = kv.second.cfg;
+    kv.second = Row{};
+    kv.second.cfg = c;
+  }
+  pending_.clear();
+  speed_.clear();
+}
+
+bool SeedingMonitor::addSpeed(double t, double v, std::string& why) {
+  if (!std::isfinite(t) || !std::isfinite(v)) {
+    why = "ground speed " + std::to_string(v) + " m/s is not finite";
+    return false;
+  }
+  if (!speed_.empty() && t < speed_.back().t) {
+    why = "ground-speed stamp " + std::to_string(t) + " s is older than the last (" +
+          std::to_string(speed_.back().t) + " s)";
+    return false;
+  }
+  speed_.push_back({t, std::abs(v)});
+  return true;
+}
+
+bool SeedingMonitor::addDrop(int row, double t, std::string& why) {
+  if (!rows_.count(row)) {
+    std::ostringstream s;
+    s << "seed drop for unknown row " << row << " (rows:";
+    for (const auto& kv : rows_) s << " " << kv.first;
+    s << ")";
+    why = s.str();
+    ++rejected_;
+    return false;
+  }
+  if (!std::isfinite(t)) {
+    why = "seed drop with a non-finite sensor time";
+    ++rejected_;
+    return false;
+  }
+  pending_.push_back({row, t});
+  return true;
+}
+
+double SeedingMonitor::distanceSince(double t0, double t1, bool& stopped) const {
+  return distanceBetween(speed_, t0, t1, cfg_.stop_speed, stopped);
+}
+
+std::vector<MeasuredSpacing> SeedingMonitor::process(double now, bool flush,
+                                                     std::vector<std::string>& rejected) {
+  std::vector<MeasuredSpacing> out;
+  if (speed_.empty()) return out;  // wait for ground speed
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [](const Drop& a, const Drop& b) { return a.t < b.t; });
+  const double limit = flush ? 1e300 : now - cfg_.reorder_window;
+  size_t used = 0;
+  for (; used < pending_.size() && pending_[used].t <= limit; ++used) {
+    const Drop d = pending_[used];
+    Row& r = rows_[d.row];
+    if (r.has_last && d.t < r.last_time) {
+      std::ostringstream s;
+      s << "row " << d.row << ": drop at " << d.t << " s arrived after the row's drop at "
+        << r.last_time << " s had been processed (out of order)";
+      rejected.push_back(s.str());
+      ++rejected_;
+      continue;
+    }
+    if (r.has_last && d.t - r.last_time < cfg_.debounce) {
+      std::ostringstream s;
+      s << "row " << d.row << ": drop at " << d.t << " s within the " << cfg_.debounce
+        << " s debounce of the previous one (sensor bounce)";
+      rejected.push_back(s.str());
+      ++rejected_;
+      continue;
+    }
+    ++r.seeds;
+    if (r.has_last) {
+      bool stopped = false;
+      const double x = distanceSince(r.last_time, d.t, stopped);
+      if (stopped) {
+        ++r.excluded;
+      } else {
+        r.all.push_back(x);
+        r.window.push_back(x);
+        while (r.window.size() > cfg_.window_spacings) r.window.pop_front();
+        out.push_back({d.row, d.t, x});
+      }
+    }
+    r.has_last = true;
+    r.last_time = d.t;
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(used));
+  // Keep the speed history back to the oldest time still needed.
+  double oldest = now;
+  for (const auto& kv : rows_) {
+    if (kv.second.has_last) oldest = std::min(oldest, kv.second.last_time);
+  }
+  for (const auto& d : pending_) oldest = std::min(oldest, d.t);
+  size_t drop = 0;
+  while (drop + 2 < speed_.size() && speed_[drop + 1].t < oldest) ++drop;
+  speed_.erase(speed_.begin(), speed_.begin() + static_cast<long>(drop));
+  return out;
+}
+
+std::vector<RowStatus> SeedingMonitor::status(double now) const {
+  std::vector<RowStatus> out;
+  for (const auto& kv : rows_) {
+    const Row& r = kv.second;
+    RowStatus s;
+    s.config = r.cfg;
+    s.seeds = r.seeds;
+    s.window = spacingIndices(std::vector<double>(r.window.begin(), r.window.end()), r.cfg.nominal_spacing);
+    s.cumulative = spacingIndices(r.all, r.cfg.nominal_spacing, r.excluded);
+    if (r.has_last && !speed_.empty() && now > r.last_time) {
+      bool stopped = false;
+      s.distance_since_seed = distanceSince(r.last_time, now, stopped);
+    } else if (!r.has_last && !speed_.empty()) {
+      bool stopped = false;
+      s.distance_since_seed = distanceSince(speed_.front().t, now, stopped);
+    }
+    s.blocked = s.distance_since_seed > cfg_.blocked_distance;
+    out.push_back(s);
+  }
+  return out;
+}
+
+SpacingIndices SeedingMonitor::windowAll() const {
+  // Indices are shares, so rows of different Xr are pooled as multiples of their own Xr.
+  std::vector<double> u;
+  for (const auto& kv : rows_) {
+    for (double x : kv.second.window) u.push_back(x / kv.second.cfg.nominal_spacing);
+  }
+  SpacingIndices r = spacingIndices(u, 1.0);
+  r.mean = r.sd = 0.0;  // not meaningful across crops
+  return r;
+}
+
+SpacingIndices SeedingMonitor::cumulativeAll() const {
+  std::vector<double> u;
+  size_t excluded = 0;
+  for (const auto& kv : rows_) {
+    for (double x : kv.second.all) u.push_back(x / kv.second.cfg.nominal_spacing);
+    excluded += kv.second.excluded;
+  }
+  SpacingIndices r = spacingIndices(u, 1.0, excluded);
+  r.mean = r.sd = 0.0;
+  return r;
+}
+
+}  // namespace quality
+}  // namespace agri_machine_stack

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agri_machine_stack/quality/seeding_monitor.hpp"
+
+using namespace agri_machine_stack::quality;
+
+namespace {
+MonitorConfig cfg() {
+  MonitorConfig c;
+  c.rows = {{1, "soybean", 0.08}, {2, "corn", 0.10}};
+  c.window_spacings = 4;
+  return c;
+}
+}  // namespace
+
+TEST(SeedingMonitor, SpacingsFromDropsAndSpeedInTimeOrder) {
+  SeedingMonitor m(cfg());
+  std::string why;
+  ASSERT_TRUE(m.addSpeed(0.0, 2.0, why));
+  ASSERT_TRUE(m.addSpeed(10.0, 2.0, why));
+  // Row 2 at 2 m/s: drops 0.05 s apart are 0.1 m apart; one arrives out of order.
+  for (double t : {0.10, 0.15, 0.25, 0.20, 0.30}) ASSERT_TRUE(m.addDrop(2, t, why));
+  std::vector<std::string> rejected;
+  const auto s = m.process(1.0, false, rejected);
+  EXPECT_TRUE(rejected.empty());
+  ASSERT_EQ(s.size(), 4u);
+  for (const auto& x : s) EXPECT_NEAR(x.spacing, 0.1, 1e-12);
+  const auto st = m.status(0.30);
+  EXPECT_EQ(st[1].cumulative.count, 4u);
+  EXPECT_NEAR(st[1].cumulative.qualified_index, 100.0, 1e-12);
+}
+
+TEST(SeedingMonitor, RejectsDuplicatesLateDropsAndUnknownRows) {
+  SeedingMonitor m(cfg());
+  std::string why;
+  m.addSpeed(0.0, 2.0, why);
+  m.addSpeed(100.0, 2.0, why);
+  m.addDrop(1, 1.000, why);
+  m.addDrop(1, 1.001, why);  // bounce: within 3 ms
+  m.addDrop(1, 1.040, why);
+  EXPECT_FALSE(m.addDrop(7, 1.0, why));
+  EXPECT_NE(why.find("unknown row 7"), std::string::npos);
+  std::vector<std::string> rej;
+  m.process(5.0, false, rej);
+  ASSERT_EQ(rej.size(), 1u);
+  EXPECT_NE(rej[0].find("debounce"), std::string::npos);
+  m.addDrop(1, 1.02, why);  // older than the row's last processed drop
+  m.process(5.0, false, rej);
+  ASSERT_EQ(rej.size(), 2u);
+  EXPECT_NE(rej[1].find("out of order"), std::string::npos);
+  EXPECT_EQ(m.rejectedCount(), 3u);
+  EXPECT_FALSE(m.addSpeed(50.0, std::nan(""), why));
+  EXPECT_NE(why.find("not finite"), std::string::npos);
+}
+
+TEST(SeedingMonitor, DropsWaitForGroundSpeedAndBlockedRowsAreFlagged) {
+  SeedingMonitor m(cfg());
+  std::string why;
+  m.addDrop(1, 0.5, why);
+  m.addDrop(1, 0.54, why);
+  std::vector<std::string> rej;
+  EXPECT_TRUE(m.process(10.0, false, rej).empty());
+  EXPECT_EQ(m.pendingCount(), 2u);  // nothing lost
+  m.addSpeed(0.0, 2.0, why);
+  m.addSpeed(10.0, 2.0, why);
+  const auto s = m.process(10.0, false, rej);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0].spacing, 0.08, 1e-12);
+  const auto st = m.status(10.0);
+  EXPECT_TRUE(st[0].blocked == false || st[0].distance_since_seed > 2.0);
+  EXPECT_TRUE(st[1].blocked);  // row 2 never seeded while moving 20 m
+  // Window keeps the last 4 spacings; pooled indices in units of each row's Xr.
+  for (int i = 1; i <= 6; ++i) m.addDrop(1, 0.54 + 0.04 * i, why);
+  m.process(10.0, true, rej);
+  EXPECT_EQ(m.status(10.0)[0].window.count, 4u);
+  EXPECT_EQ(m.cumulativeAll().count, 7u);
+}
+
+TEST(SeedingMonitor, BadConfiguration) {
+  MonitorConfig c;
+  EXPECT_THROW(SeedingMonitor{c}, QualityError);
+  c.rows = {{1, "soybean", 0.0}};
+  EXPECT_THROW(SeedingMonitor{c}, QualityError);
+  c.rows = {{1, "soybean", 0.08}, {1, "corn", 0.1}};
+  EXPECT_THROW(SeedingMonitor{c}, QualityError);
+}
