@@ -70,12 +70,17 @@ add_library(ams_ros
   src/ros/param_reader.cpp
   src/ros/tractor_kinematics.cpp
   src/ros/blade_state_publisher.cpp
-  src/ros/operating_point_advisor_node.cpp)
+  src/ros/operating_point_advisor_node.cpp
+  src/ros/quality_ros_converter.cpp
+  src/ros/seeding_monitor_node.cpp
+  src/ros/planter_sim_node.cpp
+  src/ros/seedbed_quality_node.cpp)
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-foreach(node tractor_kinematics_node blade_state_node operating_point_advisor_node)
+foreach(node tractor_kinematics_node blade_state_node operating_point_advisor_node
+             seeding_monitor_node planter_sim_node seedbed_quality_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} ams_ros)
 endforeach()

@@ -14,4 +14,6 @@
     <arg name="rotor_rpm" value="$(arg rotor_rpm)"/>
     <arg name="working_depth" value="$(arg working_depth)"/>
   </include>
+  <!-- The planter seeds and the monitors report live. -->
+  <include file="$(find agri_machine_stack)/launch/planter_monitors.launch"/>
 </launch>

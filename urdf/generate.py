@@ -258,8 +258,8 @@ def cult():
 PLANT = dict(rotor_radius=0.36, starts=3, tooth_rows=4, tooth_row_pitch=0.09,
              helix_step_deg=30.0, gauge_wheel_radius=0.27, seed_depth_soy=0.04,
              seed_depth_corn=0.05,
-             rows=(("soy", 1.25), ("soy", 0.85), ("corn", 0.20), ("corn", -0.20),
-                   ("soy", -0.85), ("soy", -1.25)),
+             rows=(("soybean", 1.25), ("soybean", 0.85), ("corn", 0.20), ("corn", -0.20),
+                   ("soybean", -0.85), ("soybean", -1.25)),
              tongue=3.0)
 
 

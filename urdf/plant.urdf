@@ -69,10 +69,10 @@
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
   </link>
   <joint name="blade_clear_1_11_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
-  <link name="row_1_soy">
+  <link name="row_1_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
-  <joint name="row_1_soy_joint" type="fixed"><parent link="implement"/><child link="row_1_soy"/><origin xyz="0.4 1.25 0.11" rpy="0 0 0"/></joint>
+  <joint name="row_1_soybean_joint" type="fixed"><parent link="implement"/><child link="row_1_soybean"/><origin xyz="0.4 1.25 0.11" rpy="0 0 0"/></joint>
   <link name="seed_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.01 0.01 0.01"/></geometry><material name="yellow"/></visual>
   </link>
@@ -134,10 +134,10 @@
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
   </link>
   <joint name="blade_clear_2_11_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
-  <link name="row_2_soy">
+  <link name="row_2_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
-  <joint name="row_2_soy_joint" type="fixed"><parent link="implement"/><child link="row_2_soy"/><origin xyz="0.4 0.85 0.11" rpy="0 0 0"/></joint>
+  <joint name="row_2_soybean_joint" type="fixed"><parent link="implement"/><child link="row_2_soybean"/><origin xyz="0.4 0.85 0.11" rpy="0 0 0"/></joint>
   <link name="seed_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.01 0.01 0.01"/></geometry><material name="yellow"/></visual>
   </link>
@@ -329,10 +329,10 @@
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
   </link>
   <joint name="blade_clear_5_11_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
-  <link name="row_5_soy">
+  <link name="row_5_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
-  <joint name="row_5_soy_joint" type="fixed"><parent link="implement"/><child link="row_5_soy"/><origin xyz="0.4 -0.85 0.11" rpy="0 0 0"/></joint>
+  <joint name="row_5_soybean_joint" type="fixed"><parent link="implement"/><child link="row_5_soybean"/><origin xyz="0.4 -0.85 0.11" rpy="0 0 0"/></joint>
   <link name="seed_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.01 0.01 0.01"/></geometry><material name="yellow"/></visual>
   </link>
@@ -394,10 +394,10 @@
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
   </link>
   <joint name="blade_clear_6_11_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
-  <link name="row_6_soy">
+  <link name="row_6_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
-  <joint name="row_6_soy_joint" type="fixed"><parent link="implement"/><child link="row_6_soy"/><origin xyz="0.4 -1.25 0.11" rpy="0 0 0"/></joint>
+  <joint name="row_6_soybean_joint" type="fixed"><parent link="implement"/><child link="row_6_soybean"/><origin xyz="0.4 -1.25 0.11" rpy="0 0 0"/></joint>
   <link name="seed_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.01 0.01 0.01"/></geometry><material name="yellow"/></visual>
   </link>

@@ -184,6 +184,36 @@ std::vector<WheelGeometry> collectWheels(const urdf::ModelInterface& m, const st
   return wheels;
 }
 
+std::vector<RowUnitGeometry> collectRowUnits(const urdf::ModelInterface& m, const std::string& root,
+                                             const std::string& source) {
+  std::vector<RowUnitGeometry> rows;
+  for (const auto& kv : m.links_) {
+    const std::string& name = kv.first;
+    if (!startsWith(name, "seed_")) continue;
+    RowUnitGeometry r;
+    try {
+      size_t used = 0;
+      r.row = std::stoi(name.substr(5), &used);
+      if (used != name.size() - 5 || r.row < 1) throw std::invalid_argument(name);
+    } catch (const std::exception&) {
+      fail(source, "<link name=\"" + name + "\">: seed links must be named seed_<row number>");
+    }
+    const std::string prefix = "row_" + std::to_string(r.row) + "_";
+    for (const auto& other : m.links_) {
+      if (startsWith(other.first, prefix)) r.crop = other.first.substr(prefix.size());
+    }
+    if (r.crop.empty()) {
+      fail(source, "<link name=\"" + name + "\"> has no row unit link " + prefix + "<crop>");
+    }
+    r.seed_link = name;
+    r.implement_to_seed = chain(m, root, name, source);
+    rows.push_back(r);
+  }
+  std::sort(rows.begin(), rows.end(),
+            [](const RowUnitGeometry& a, const RowUnitGeometry& b) { return a.row < b.row; });
+  return rows;
+}
+
 }  // namespace
 
 const RotorGeometry& ImplementDescription::rotor(const std::string& joint) const {
@@ -234,6 +264,7 @@ ImplementDescription parseImplement(const std::string& xml, const std::string& s
     fail(source, "no powered rotor: expected a continuous <joint> whose child link is rotor_*");
   }
   d.wheels = collectWheels(*m, d.root_link, source);
+  d.row_units = collectRowUnits(*m, d.root_link, source);
   return d;
 }
 

@@ -125,6 +125,17 @@ TEST(MachineDescription, PlantRotorsAndRows) {
   }
   EXPECT_EQ(gauge, 6);
   EXPECT_NEAR(d.root_to_hitch.translation().x(), 3.0, 1e-12);
+  // 2 corn + 4 soybean rows: corn 400 mm apart (b1), the corn-soybean gap 650 mm (b2).
+  ASSERT_EQ(d.row_units.size(), 6u);
+  int corn = 0;
+  for (const auto& r : d.row_units) corn += r.crop == "corn" ? 1 : 0;
+  EXPECT_EQ(corn, 2);
+  EXPECT_EQ(d.row_units[2].crop, "corn");
+  EXPECT_NEAR(d.row_units[2].implement_to_seed.translation().y() -
+                  d.row_units[3].implement_to_seed.translation().y(), 0.40, 1e-12);
+  EXPECT_NEAR(d.row_units[1].implement_to_seed.translation().y() -
+                  d.row_units[2].implement_to_seed.translation().y(), 0.65, 1e-12);
+  EXPECT_TRUE(loadImplementFile(urdf("vrt.urdf")).row_units.empty());
 }
 
 TEST(MachineDescription, RotorWithoutBladesNamesFileAndJoint) {

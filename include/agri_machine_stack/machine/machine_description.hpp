@@ -49,6 +49,14 @@ struct WheelGeometry {
   double radius = 0.0;  ///< collision cylinder radius (m)
 };
 
+/// A planter row unit: link seed_<row> (the seed's landing point) beside row_<row>_<crop>.
+struct RowUnitGeometry {
+  int row = 0;
+  std::string crop;       ///< from the row_<row>_<crop> link, e.g. soybean, corn
+  std::string seed_link;  ///< seed_<row>
+  Eigen::Isometry3d implement_to_seed = Eigen::Isometry3d::Identity();
+};
+
 struct ImplementDescription {
   std::string source;  ///< file name (or label) the description came from
   std::string root_link = "implement";
@@ -56,6 +64,7 @@ struct ImplementDescription {
   Eigen::Isometry3d root_to_hitch = Eigen::Isometry3d::Identity();
   std::vector<RotorGeometry> rotors;
   std::vector<WheelGeometry> wheels;  ///< ground-rolling wheels, coulters, rolls
+  std::vector<RowUnitGeometry> row_units;  ///< planters only, sorted by row
 
   const RotorGeometry& rotor(const std::string& joint) const;  ///< throws std::out_of_range
 };

@@ -1,0 +1,11 @@
+# seeding_monitor_node parameters (private namespace ~). Rows from the implement URDF;
+# nominal_spacing from config/planter_settings.yaml.
+implement_description: implement/robot_description  # parameter name holding the implement URDF, default implement/robot_description
+rate: 2.0                    # Hz, default 2: seeding/uniformity rate
+debounce: 0.003              # s, default 0.003: a drop this close to the previous on its row is sensor bounce
+reorder_window: 0.5          # s, default 0.5: drops are held this long to be put in time order
+window_spacings: 100         # spacings, default 100: rolling window per row
+stop_speed: 0.05             # m/s, default 0.05: below this the planter is stopped (spacings across a stop are excluded)
+blocked_distance: 2.0        # m, default 2: travelled without a seed, a row is blocked (alarm)
+singulation_alarm: 85.0      # %, default 85: window singulation below this raises a WARN
+alarm_min_spacings: 20       # spacings, default 20: the singulation alarm needs this many in the window

@@ -1,0 +1,39 @@
+// Seedbed quality from profilometer scans or profile clouds, straw counts and tillage depth
+// readings, published as seedbed/quality.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agri_machine_stack/StrawCounts.h"
+#include "agri_machine_stack/ros/timer_health.hpp"
+
+namespace agri_machine_stack {
+namespace ros_io {
+
+class SeedbedQualityNode {
+ public:
+  SeedbedQualityNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void onTimer(const ros::TimerEvent& e);
+
+  ros::NodeHandle nh_;
+  size_t max_lines_ = 10, max_depths_ = 50;
+  std::deque<std::vector<double>> lines_;
+  std::deque<double> depths_;
+  std::optional<StrawCounts> straw_;
+  std::vector<std::vector<double>> pending_lines_;  ///< stored by callbacks
+  std::vector<double> pending_depths_;
+  std::vector<std::string> pending_problems_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Publisher pub_;
+  ros::Timer timer_;
+};
+
+}  // namespace ros_io
+}  // namespace agri_machine_stack

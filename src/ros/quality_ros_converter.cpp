@@ -1,0 +1,77 @@
+#include "agri_machine_stack/ros/quality_ros_converter.hpp"
+
+#include <ros/master.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace agri_machine_stack {
+namespace ros_io {
+
+SpacingFigures toSpacingFigures(const quality::SpacingIndices& r) {
+  SpacingFigures f;
+  f.count = static_cast<uint32_t>(r.count);
+  f.excluded = static_cast<uint32_t>(r.excluded);
+  f.multiple_index = r.multiple_index;
+  f.miss_index = r.miss_index;
+  f.qualified_index = r.qualified_index;
+  f.cv_qualified_percent = r.cv_qualified_percent;
+  f.precision_percent = r.precision_percent;
+  f.singulation_percent = r.singulation;
+  f.mean = r.mean;
+  f.sd = r.sd;
+  for (size_t i = 0; i < 5; ++i) f.divisions[i] = static_cast<uint32_t>(r.divisions[i]);
+  return f;
+}
+
+RowUniformity toRowUniformity(const quality::RowStatus& s) {
+  RowUniformity r;
+  r.row = static_cast<uint32_t>(s.config.row);
+  r.crop = s.config.crop;
+  r.nominal_spacing = s.config.nominal_spacing;
+  r.seeds = static_cast<uint32_t>(s.seeds);
+  r.window = toSpacingFigures(s.window);
+  r.cumulative = toSpacingFigures(s.cumulative);
+  r.blocked = s.blocked;
+  r.distance_since_seed = s.distance_since_seed;
+  return r;
+}
+
+std::vector<double> profileFromScan(const sensor_msgs::LaserScan& scan, const std::string& topic) {
+  std::vector<double> z;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    z.push_back(-r * std::cos(a));
+  }
+  if (z.empty()) throw std::invalid_argument("a scan on " + topic + " has no valid return");
+  return z;
+}
+
+std::vector<double> profileFromCloud(const sensor_msgs::PointCloud2& cloud, const std::string& topic) {
+  std::vector<double> z;
+  bool has_z = false;
+  for (const auto& f : cloud.fields) has_z = has_z || (f.name == "z" && f.datatype == sensor_msgs::PointField::FLOAT32);
+  if (!has_z) throw std::invalid_argument("a cloud on " + topic + " has no float32 field z");
+  for (sensor_msgs::PointCloud2ConstIterator<float> it(cloud, "z"); it != it.end(); ++it) {
+    if (std::isfinite(*it)) z.push_back(*it);
+  }
+  if (z.empty()) throw std::invalid_argument("a cloud on " + topic + " has no valid point");
+  return z;
+}
+
+std::string checkTopicType(const std::string& topic, const std::string& expected) {
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) return "";
+  for (const auto& t : topics) {
+    if (t.name == topic && t.datatype != expected) {
+      return "topic " + topic + " carries " + t.datatype + ", expected " + expected;
+    }
+  }
+  return "";
+}
+
+}  // namespace ros_io
+}  // namespace agri_machine_stack
