@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/python3/dist-packages)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_msgs
+  rosbag roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_msgs
   diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs message_generation rostest)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -74,22 +74,27 @@ add_library(ams_ros
   src/ros/quality_ros_converter.cpp
   src/ros/seeding_monitor_node.cpp
   src/ros/planter_sim_node.cpp
-  src/ros/seedbed_quality_node.cpp)
+  src/ros/seedbed_quality_node.cpp
+  src/ros/field_trial_report_node.cpp)
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_definitions(ams_ros PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(node tractor_kinematics_node blade_state_node operating_point_advisor_node
-             seeding_monitor_node planter_sim_node seedbed_quality_node)
+             seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} ams_ros)
 endforeach()
 
 # ---- command line -------------------------------------------------------------------------
 add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
-  src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp)
+  src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp
+  src/cli/bag_command.cpp)
 target_include_directories(agri PRIVATE include)
-target_link_libraries(agri ams_core CLI11::CLI11)
+target_link_libraries(agri ams_core CLI11::CLI11 ${catkin_LIBRARIES})
+target_include_directories(agri SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(agri ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_definitions(agri PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(agri PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   agri_machine_stack::cli::addBladeCommand(app);
   agri_machine_stack::cli::addDoeCommand(app);
   agri_machine_stack::cli::addQualityCommands(app);
+  agri_machine_stack::cli::addBagCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

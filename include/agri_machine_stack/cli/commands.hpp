@@ -12,6 +12,8 @@ void addBladeCommand(CLI::App& app);
 void addDoeCommand(CLI::App& app);
 /// Registers `agri spacing`, `agri profile`, `agri meter`.
 void addQualityCommands(CLI::App& app);
+/// Registers `agri bag import` and `agri bag sample`.
+void addBagCommands(CLI::App& app);
 /// Registers `agri doe sweep` (on doe) and `agri scenario run` (on app).
 void addSweepCommands(CLI::App& app, CLI::App& doe);
 
