@@ -2,11 +2,16 @@
 set(AMS_ROS_ENV ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ROS_HOSTNAME=localhost
     AMS_DEVEL_LIB=${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/ros_home)
-foreach(t sim_vrt sim_plow sim_cult sim_plant bad_config bad_input fix_input advisor)
+foreach(t sim_vrt sim_plow sim_cult sim_plant bad_config bad_input fix_input advisor seeding_monitor)
   add_rostest(test/ros/${t}.test
-              DEPENDENCIES tractor_kinematics_node blade_state_node operating_point_advisor_node)
+              DEPENDENCIES tractor_kinematics_node blade_state_node operating_point_advisor_node
+                           seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node)
 endforeach()
 add_test(NAME bag_roundtrip
          COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/bag_roundtrip.sh
                  ${CMAKE_BINARY_DIR}/ros_home/roundtrip.bag)
 set_tests_properties(bag_roundtrip PROPERTIES ENVIRONMENT "${AMS_ROS_ENV}" TIMEOUT 200)
+add_test(NAME replay_field_trial
+         COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/replay_roundtrip.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/ros_home/replay)
+set_tests_properties(replay_field_trial PROPERTIES ENVIRONMENT "${AMS_ROS_ENV}" TIMEOUT 400)

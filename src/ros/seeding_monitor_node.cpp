@@ -146,15 +146,17 @@ void SeedingMonitorNode::onTimer(const ros::TimerEvent& e) {
 
 void SeedingMonitorNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   using diagnostic_msgs::DiagnosticStatus;
+  // Everything that is wrong is said: wrong topic types (ERROR), then alarms and rejected or
+  // dropped input (WARN).
+  std::vector<std::string> parts(type_problems_.begin(), type_problems_.end());
+  parts.insert(parts.end(), alarms_.begin(), alarms_.end());
+  if (problems_.any()) parts.push_back(problems_.text());
   std::string text;
-  for (const auto& p : type_problems_) text += (text.empty() ? "" : "; ") + p;
+  for (const auto& p : parts) text += (text.empty() ? "" : "; ") + p;
   if (!type_problems_.empty()) {
     stat.summary(DiagnosticStatus::ERROR, text);
-  } else if (!alarms_.empty()) {
-    for (const auto& a : alarms_) text += (text.empty() ? "" : "; ") + a;
+  } else if (!parts.empty()) {
     stat.summary(DiagnosticStatus::WARN, text);
-  } else if (problems_.any()) {
-    stat.summary(DiagnosticStatus::WARN, problems_.text());
   } else if (health_.missed() > missed_seen_) {
     stat.summaryf(DiagnosticStatus::WARN, "timer missed its %.1f Hz rate", health_.rate());
   } else {

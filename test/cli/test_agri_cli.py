@@ -22,7 +22,7 @@ def agri(*args, ok=True):
     return p
 
 
-class Cli(unittest.TestCase):
+class Base(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.mkdtemp()
 
@@ -42,6 +42,9 @@ class Cli(unittest.TestCase):
         for n in needles:
             self.assertIn(n, p.stderr + p.stdout)
 
+
+
+class Cli(Base):
     # ------------------------------------------------------------------ blade
     def test_blade_vrt_optimum(self):
         j = json.loads(agri("blade", "--axis", "vertical", "--radius", "0.1", "--blades", "2",
@@ -174,6 +177,73 @@ class Cli(unittest.TestCase):
         self.assertIn("outside the fitted region", rows[3][-1])
         again = agri("doe", "sweep", design, "--scenario", scen, "--jobs", "2", "--out", out)
         self.assertIn("2 already done, running 1", again.stderr)
+
+
+class QualityCli(Base):
+    def test_spacing_json_by_hand(self):
+        # Row 1: 0, 0.1, 0.2, 0.23 (double), 0.33, 0.59 (2.6 Xr gap): 5 spacings.
+        csv_path = self.path("pos.csv", "row,position_m\n" + "".join(
+            f"1,{x}\n" for x in (0, 0.1, 0.2, 0.23, 0.33, 0.59)) + "2,0\n2,0.1\n2,0.21\n")
+        j = json.loads(agri("spacing", csv_path, "--nominal", "0.1", "--json").stdout)
+        r1 = j["rows"]["1"]
+        self.assertEqual(r1["count"], 5)
+        self.assertAlmostEqual(r1["multiple_index"], 20.0)
+        self.assertAlmostEqual(r1["miss_index"], 20.0)
+        self.assertAlmostEqual(r1["qualified_index"], 60.0)
+        self.assertEqual(r1["divisions"], {"I": 1, "II": 3, "III": 0, "IV": 1, "V": 0})
+        self.assertEqual(j["count"], 7)
+        # Qualified of all rows: 0.1, 0.1, 0.1, 0.1, 0.11 -> CV = 100 * 0.0044721 / 0.102.
+        self.assertAlmostEqual(j["cv_qualified_percent"], 100 * 0.00447214 / 0.102, places=3)
+        self.assertAlmostEqual(j["precision_percent"], 100 * 0.00447214 / 0.1, places=3)
+        sp = self.path("sp.csv", "spacing_m\n0.1\n0.04\n0.16\n")
+        k = json.loads(agri("spacing", sp, "--nominal", "0.1", "--json").stdout)
+        self.assertAlmostEqual(k["miss_index"], 100 / 3)
+
+    def test_spacing_bad_lines(self):
+        bad = self.path("bad.csv", "spacing_m\n0.1\nx\n")
+        self.fails_with(["spacing", bad, "--nominal", "0.1"], "bad.csv:3", "spacing_m")
+        back = self.path("back.csv", "position_m\n0\n0.2\n0.1\n")
+        self.fails_with(["spacing", back, "--nominal", "0.1"], "back.csv:4", "behind")
+        none = self.path("none.csv", "z\n1\n")
+        self.fails_with(["spacing", none, "--nominal", "0.1"], "spacing_m or position_m")
+
+    def test_profile_and_meter(self):
+        prof = self.path("p.csv", "line,z_m\n1,0.10\n1,0.08\n2,0.50\n2,0.47\n")
+        j = json.loads(agri("profile", prof, "--json").stdout)
+        self.assertAlmostEqual(j["flatness_mm"], 15.0, places=9)  # hand-computed in test_seedbed_indices
+        m = json.loads(agri("meter", "--crop", "soybean", "--ratio", "0.55", "--json").stdout)
+        self.assertEqual(round(m["spacing_mm"]), 105)
+        c = json.loads(agri("meter", "--crop", "corn", "--spacing-mm", "80", "--json").stdout)
+        self.assertAlmostEqual(c["ratio"], 1.98, delta=0.005)
+        f = json.loads(agri("meter", "--fertilizer-ratio", "1.12", "--json").stdout)
+        self.assertAlmostEqual(f["soybean_g_per_rev"], 68.7, delta=0.05)
+        self.assertAlmostEqual(f["corn_kg_per_hm2"], 1035, delta=0.5)
+        self.fails_with(["meter", "--crop", "corn"], "exactly one of --ratio or --spacing-mm")
+
+    def test_bag_import(self):
+        import rosbag
+        gnss = self.path("gnss.csv", "time,x,y,speed\n10.0,0,0,2\n10.5,1,0,2\n11.0,2,0,2\n")
+        seeds = self.path("seeds.csv", "time,row\n10.1,1\n10.15,1\n10.2,3\n")
+        depth = self.path("depth.csv", "time,depth_m\n10.2,0.045\n")
+        prof = self.path("prof.csv", "time,line,y_m,z_m\n10.3,1,-0.1,0.01\n10.3,1,0.1,0.02\n")
+        out = self.path("trial.bag")
+        agri("bag", "import", "--out", out, "--gnss", gnss, "--seeds", seeds, "--depth", depth,
+             "--profiles", prof, "--time-offset", "1000")
+        with rosbag.Bag(out) as b:
+            msgs = list(b.read_messages())
+        topics = {t for t, _, _ in msgs}
+        self.assertEqual(topics, {"/ground_speed", "/implement/odom", "/seed_drops",
+                                  "/seedbed/tillage_depth", "/seedbed/profile_cloud"})
+        seeds_in = [(m.row, m.sensor_time.to_sec(), t.to_sec()) for tp, m, t in msgs if tp == "/seed_drops"]
+        self.assertEqual([s[0] for s in seeds_in], [1, 1, 3])
+        self.assertAlmostEqual(seeds_in[1][1], 1010.15, places=6)
+        self.assertAlmostEqual(seeds_in[1][2], 1010.15, places=6)  # bag time = stamp
+        badrow = self.path("badrow.csv", "time,row\n1.0,1\n2.0,0\n")
+        self.fails_with(["bag", "import", "--out", self.path("x.bag"), "--seeds", badrow],
+                        "badrow.csv:3", "row 0")
+        badtime = self.path("badtime.csv", "time,row\n1.0,1\nsoon,2\n")
+        self.fails_with(["bag", "import", "--out", self.path("y.bag"), "--seeds", badtime],
+                        "badtime.csv:3", '"time" holds "soon"')
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Float64
 
-from agri_machine_stack.msg import BladeStateArray
+from agri_machine_stack.msg import BladeStateArray, SeedingUniformity
 from ros_test_helpers import Collector, nan_fields
 
 
@@ -24,6 +24,7 @@ class MachineLaunch(unittest.TestCase):
         cls.odom = Collector("/implement/odom", Odometry)
         cls.hitch = Collector("/implement/hitch_angle", Float64)
         cls.diag = Collector("/diagnostics", DiagnosticArray)
+        cls.seeding = Collector("/seeding/uniformity", SeedingUniformity)
         cls.buffer = tf2_ros.Buffer(rospy.Duration(30))
         cls.listener = tf2_ros.TransformListener(cls.buffer)
         cls.blades.wait(1, 30)
@@ -69,6 +70,16 @@ class MachineLaunch(unittest.TestCase):
             self.assertGreater(max(abs(h.data) for h in self.hitch.msgs), 1.0)  # degrees in the turn
         else:
             self.assertEqual(max(abs(h.data) for h in self.hitch.msgs), 0.0)
+
+    def test_planter_monitors(self):
+        if not rospy.get_param("~expect_seeding", False):
+            return
+        self.assertTrue(self.seeding.msgs, "no /seeding/uniformity")
+        last = self.seeding.msgs[-1]
+        self.assertEqual(len(last.rows), 6)
+        self.assertGreater(last.cumulative.count, 20)
+        for m in self.seeding.msgs:
+            self.assertEqual(nan_fields(m), [])
 
     def test_diagnostics(self):
         names = {s.name for a in self.diag.msgs for s in a.status}
