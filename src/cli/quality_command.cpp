@@ -11,26 +11,12 @@
 #include "agri_machine_stack/cli/commands.hpp"
 #include "agri_machine_stack/io/csv_table.hpp"
 #include "agri_machine_stack/planter/seed_meter.hpp"
+#include "agri_machine_stack/quality/indices_json.hpp"
 #include "agri_machine_stack/quality/seedbed_indices.hpp"
 
 namespace agri_machine_stack {
 namespace cli {
 namespace {
-
-nlohmann::json indicesJson(const quality::SpacingIndices& r) {
-  return {{"count", r.count},
-          {"excluded", r.excluded},
-          {"multiple_index", r.multiple_index},
-          {"miss_index", r.miss_index},
-          {"qualified_index", r.qualified_index},
-          {"cv_qualified_percent", r.cv_qualified_percent},
-          {"precision_percent", r.precision_percent},
-          {"singulation_percent", r.singulation},
-          {"mean_m", r.mean},
-          {"sd_m", r.sd},
-          {"divisions", {{"I", r.divisions[0]}, {"II", r.divisions[1]}, {"III", r.divisions[2]},
-                         {"IV", r.divisions[3]}, {"V", r.divisions[4]}}}};
-}
 
 std::string indicesText(const quality::SpacingIndices& r) {
   std::ostringstream s;
@@ -92,10 +78,10 @@ void runSpacing(const SpacingOptions& o) {
   for (const auto& kv : per_row) all.insert(all.end(), kv.second.begin(), kv.second.end());
   const auto total = quality::spacingIndices(all, o.nominal);
   if (o.json) {
-    nlohmann::json j = indicesJson(total);
+    nlohmann::json j = quality::toJson(total);
     j["nominal_m"] = o.nominal;
     j["rows"] = nlohmann::json::object();
-    for (const auto& kv : per_row) j["rows"][kv.first] = indicesJson(quality::spacingIndices(kv.second, o.nominal));
+    for (const auto& kv : per_row) j["rows"][kv.first] = quality::toJson(quality::spacingIndices(kv.second, o.nominal));
     std::cout << j.dump(2) << "\n";
     return;
   }

@@ -8,23 +8,12 @@
 #include <sys/stat.h>
 
 #include "agri_machine_stack/SeedSpacing.h"
-#include "agri_machine_stack/quality/seed_spacing.hpp"
+#include "agri_machine_stack/quality/indices_json.hpp"
 #include "agri_machine_stack/ros/param_reader.hpp"
 
 namespace agri_machine_stack {
 namespace ros_io {
 namespace {
-nlohmann::json figures(const quality::SpacingIndices& r) {
-  return {{"count", r.count},
-          {"qualified_index", r.qualified_index},
-          {"multiple_index", r.multiple_index},
-          {"miss_index", r.miss_index},
-          {"cv_qualified_percent", r.cv_qualified_percent},
-          {"precision_percent", r.precision_percent},
-          {"singulation_percent", r.singulation},
-          {"divisions", {{"I", r.divisions[0]}, {"II", r.divisions[1]}, {"III", r.divisions[2]},
-                         {"IV", r.divisions[3]}, {"V", r.divisions[4]}}}};
-}
 std::string f2(double v) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(2) << v;
@@ -88,7 +77,7 @@ void FieldTrialReportNode::write() {
     const auto& d = kv.second;
     const double xr = d.nominal > 0 ? d.nominal : 1.0;
     const auto r = quality::spacingIndices(d.spacings, xr);
-    nlohmann::json row = figures(r);
+    nlohmann::json row = quality::toJson(r);
     row["crop"] = d.crop;
     row["nominal_spacing_m"] = d.nominal;
     j["rows"][std::to_string(kv.first)] = row;
@@ -98,7 +87,7 @@ void FieldTrialReportNode::write() {
     data["rows"][std::to_string(kv.first)] = {{"crop", d.crop}, {"spacings_xr", units},
                                              {"singulation_percent", r.singulation}};
   }
-  j["planter"] = figures(quality::spacingIndices(pooled, 1.0));
+  j["planter"] = quality::toJson(quality::spacingIndices(pooled, 1.0));
   if (last_seedbed_) {
     const auto& q = *last_seedbed_;
     j["seedbed"] = {{"flatness_mm", q.flatness_mm}, {"profile_lines", q.profile_lines},
