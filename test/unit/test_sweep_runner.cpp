@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include <chrono>
 #include <fstream>
 
 #include "agri_machine_stack/doe/model_terms.hpp"
@@ -13,15 +12,26 @@ using namespace agri_machine_stack;
 
 namespace {
 // Reads x from point.yaml, writes y = 2x + 1; fails for x = 3; counts its runs.
-const char* kFake = R"(#!/bin/sh
+const char* kFake = R"SH(#!/bin/sh
 point="$5"; out="$7"; dir=$(dirname "$out")
 x=$(sed -n 's/^x: //p' "$point")
 echo run >> "$dir/../runs.log"
+echo "start $(date +%s.%N)" > "$dir/span"
 sleep 0.2
 if [ "$x" = "3" ]; then echo "x = 3 is not allowed" >&2; exit 3; fi
 y=$(awk "BEGIN{print 2*$x+1}")
 printf '{"status": "ok", "responses": {"y": %s}}\n' "$y" > "$out"
-)";
+echo "end $(date +%s.%N)" >> "$dir/span"
+)SH";
+
+/// (start, end) of a point's run, as the stand-in program logged them.
+std::pair<double, double> span(const std::string& work, int point) {
+  std::ifstream f(work + "/point_" + std::to_string(point) + "/span");
+  std::string word;
+  double a = 0, b = 0;
+  f >> word >> a >> word >> b;
+  return {a, b};
+}
 
 std::string setup(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/" + name;
@@ -51,10 +61,11 @@ TEST(SweepRunner, RecordsFailuresAndRunsTheRest) {
   const auto pts = doe::readSweepPoints(io::readCsv(dir + "/design.csv"), o);
   ASSERT_EQ(pts.size(), 4u);
   EXPECT_EQ(pts[0].values.count("x_coded"), 0u);  // coded copies are not parameters
-  const auto t0 = std::chrono::steady_clock::now();
   const auto out = doe::runSweep(pts, o, false);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(wall, 4 * 0.2 * 0.95 + 0.3);  // two at a time, not one after another
+  // Two at a time: points 1 and 2 start together, so each starts before the other ends.
+  const auto s1 = span(o.work_dir, 1), s2 = span(o.work_dir, 2);
+  EXPECT_LT(s2.first, s1.second);
+  EXPECT_LT(s1.first, s2.second);
   EXPECT_TRUE(out[0].ok && out[1].ok && out[3].ok);
   EXPECT_DOUBLE_EQ(out[1].responses.at("y"), 5.0);
   EXPECT_FALSE(out[2].ok);
