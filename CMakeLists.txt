@@ -57,7 +57,13 @@ add_library(ams_core
   src/quality/seedbed_indices.cpp
   src/quality/seeding_monitor.cpp
   src/planter/seed_meter.cpp
-  src/planter/row_unit_simulator.cpp)
+  src/planter/row_unit_simulator.cpp
+  src/dem/species.cpp
+  src/dem/particles.cpp
+  src/dem/contact_models.cpp
+  src/dem/neighbor_list.cpp
+  src/dem/simulation.cpp
+  src/dem/checkpoint.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}

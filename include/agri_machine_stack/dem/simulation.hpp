@@ -1,0 +1,98 @@
+// The DEM time step, written out in one function (LIGGGHTS verlet.cpp, MercuryDPM
+// computeOneTimeStep): velocity-Verlet half kick and drift, neighbour check, forces
+// (gravity, particle pairs, walls), second half kick, blow-up check. ROS-free.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "agri_machine_stack/dem/contact_models.hpp"
+#include "agri_machine_stack/dem/neighbor_list.hpp"
+#include "agri_machine_stack/dem/particles.hpp"
+#include "agri_machine_stack/dem/species.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+/// An infinite plane wall (bin floor and sides): particles on the side `normal` points to.
+struct PlaneWall {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  int species = 0;
+  Vec3 velocity = Vec3::Zero();
+};
+
+struct SimulationOptions {
+  double dt = 0.0;                ///< s; 0: rayleigh_fraction of the smallest Rayleigh time
+  double rayleigh_fraction = 0.2;
+  double skin = 0.0;              ///< m; 0: 0.5 x the smallest radius
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  double max_speed = 100.0;       ///< m/s; faster means a blow-up
+};
+
+struct StepStats {
+  long contacts = 0;
+  bool rebuilt = false;
+};
+
+class Simulation {
+ public:
+  /// The material table is finalised here. Throws DemError for bad options.
+  Simulation(MaterialTable materials, const SimulationOptions& opt);
+
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  void addWall(const PlaneWall& w);
+  std::vector<PlaneWall>& walls() { return walls_; }
+
+  /// Call after adding particles: fixes dt and the skin and builds the neighbour list.
+  void initialise();
+  /// One step; throws DemError on a blow-up (NaN or a speed above max_speed), naming the
+  /// particle, the step and the time.
+  StepStats step();
+  void run(long steps);
+
+  double time() const { return t_; }
+  long stepCount() const { return step_; }
+  double dt() const { return dt_; }
+  const MaterialTable& materials() const { return mat_; }
+  const NeighborList& neighbors() const { return *nl_; }
+  /// Kinetic (translational + rotational), gravitational (relative to z = 0) and elastic
+  /// contact energy.
+  double totalEnergy() const;
+  double kineticEnergy() const;
+
+  /// Contact history (tangential displacement) keyed by pair; walls use key (i, 2^31 + w).
+  using History = std::unordered_map<uint64_t, Vec3>;
+  const History& history() const { return history_; }
+  History& history() { return history_; }
+  /// Continues from a saved state (forces included, so the next half kick is the one the
+  /// interrupted run would have made); builds the neighbour list from the positions.
+  void restore(Particles p, History h, double t, long step, double dt);
+  const SimulationOptions& options() const { return opt_; }
+
+ private:
+  void halfKick();
+  void drift();
+  void computeForces(StepStats& s);
+  void pairForce(uint32_t i, uint32_t j, History& next, StepStats& s);
+  void wallForce(uint32_t i, size_t w, History& next, StepStats& s);
+  void checkBlowUp() const;
+
+  MaterialTable mat_;
+  SimulationOptions opt_;
+  Particles p_;
+  std::vector<PlaneWall> walls_;
+  std::unique_ptr<NeighborList> nl_;
+  History history_;
+  double dt_ = 0.0, t_ = 0.0;
+  long step_ = 0;
+};
+
+inline uint64_t pairKey(uint32_t i, uint32_t j) { return (static_cast<uint64_t>(i) << 32) | j; }
+
+}  // namespace dem
+}  // namespace agri_machine_stack

@@ -1,0 +1,165 @@
+#include "agri_machine_stack/dem/checkpoint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+namespace agri_machine_stack {
+namespace dem {
+namespace {
+
+const char kMagic[8] = {'A', 'M', 'S', 'D', 'E', 'M', 'C', 'K'};
+
+uint64_t fnv1a(const std::vector<char>& d) {
+  uint64_t h = 1469598103934665603ULL;
+  for (char c : d) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+struct Writer {
+  std::vector<char> buf;
+  template <class T>
+  void put(const T& v) {
+    const char* p = reinterpret_cast<const char*>(&v);
+    buf.insert(buf.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void putVec(const std::vector<T>& v) {
+    put<uint64_t>(v.size());
+    const char* p = reinterpret_cast<const char*>(v.data());
+    buf.insert(buf.end(), p, p + v.size() * sizeof(T));
+  }
+};
+
+struct Reader {
+  const std::vector<char>& buf;
+  size_t pos;
+  const std::string& path;
+  template <class T>
+  T get() {
+    if (pos + sizeof(T) > buf.size()) throw DemError(path + ": checkpoint is truncated");
+    T v;
+    std::memcpy(&v, buf.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+  template <class T>
+  void getVec(std::vector<T>& v, size_t expect) {
+    const uint64_t n = get<uint64_t>();
+    if (n != expect) throw DemError(path + ": checkpoint holds " + std::to_string(n) + " entries, expected " + std::to_string(expect));
+    if (pos + n * sizeof(T) > buf.size()) throw DemError(path + ": checkpoint is truncated");
+    v.resize(n);
+    std::memcpy(v.data(), buf.data() + pos, n * sizeof(T));
+    pos += n * sizeof(T);
+  }
+};
+
+template <class F>
+void forEachArray(Particles& p, F f) {
+  for (auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz,
+                  &p.tx, &p.ty, &p.tz, &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) {
+    f(*a);
+  }
+}
+
+}  // namespace
+
+void saveCheckpoint(const Simulation& sim, const std::string& path) {
+  Writer w;
+  Particles& p = const_cast<Particles&>(sim.particles());
+  w.put<uint64_t>(p.size());
+  forEachArray(p, [&](std::vector<double>& a) { w.putVec(a); });
+  w.putVec(p.species);
+  auto& walls = const_cast<Simulation&>(sim).walls();
+  w.put<uint64_t>(walls.size());
+  for (const auto& wall : walls) {
+    for (int k = 0; k < 3; ++k) w.put(wall.point[k]);
+    for (int k = 0; k < 3; ++k) w.put(wall.velocity[k]);
+  }
+  std::vector<std::pair<uint64_t, Vec3>> hist(sim.history().begin(), sim.history().end());
+  std::sort(hist.begin(), hist.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  w.put<uint64_t>(hist.size());
+  for (const auto& h : hist) {
+    w.put(h.first);
+    for (int k = 0; k < 3; ++k) w.put(h.second[k]);
+  }
+  w.put(sim.time());
+  w.put<int64_t>(sim.stepCount());
+  w.put(sim.dt());
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw DemError(path + ": cannot write the checkpoint");
+    f.write(kMagic, sizeof kMagic);
+    const uint32_t version = kCheckpointVersion;
+    f.write(reinterpret_cast<const char*>(&version), sizeof version);
+    const uint64_t sum = fnv1a(w.buf);
+    const uint64_t len = w.buf.size();
+    f.write(reinterpret_cast<const char*>(&len), sizeof len);
+    f.write(w.buf.data(), static_cast<std::streamsize>(w.buf.size()));
+    f.write(reinterpret_cast<const char*>(&sum), sizeof sum);
+    if (!f) throw DemError(path + ": writing the checkpoint failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw DemError(path + ": cannot rename the checkpoint into place");
+}
+
+void loadCheckpoint(Simulation& sim, const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw DemError(path + ": cannot open the checkpoint");
+  std::vector<char> all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (all.size() < sizeof kMagic + 4 + 8 + 8 || std::memcmp(all.data(), kMagic, sizeof kMagic) != 0) {
+    throw DemError(path + ": not an agri_machine_stack DEM checkpoint");
+  }
+  uint32_t version = 0;
+  std::memcpy(&version, all.data() + 8, 4);
+  if (version != kCheckpointVersion) {
+    throw DemError(path + ": checkpoint version " + std::to_string(version) + ", this build reads " +
+                   std::to_string(kCheckpointVersion));
+  }
+  uint64_t len = 0;
+  std::memcpy(&len, all.data() + 12, 8);
+  if (20 + len + 8 != all.size()) throw DemError(path + ": checkpoint is truncated");
+  const std::vector<char> payload(all.begin() + 20, all.begin() + 20 + static_cast<long>(len));
+  uint64_t sum = 0;
+  std::memcpy(&sum, all.data() + 20 + len, 8);
+  if (sum != fnv1a(payload)) throw DemError(path + ": checkpoint checksum mismatch (corrupt file)");
+  Reader r{payload, 0, path};
+  const uint64_t n = r.get<uint64_t>();
+  Particles p;
+  forEachArray(p, [&](std::vector<double>& a) { r.getVec(a, n); });
+  r.getVec(p.species, n);
+  const uint64_t nw = r.get<uint64_t>();
+  if (nw != sim.walls().size()) {
+    throw DemError(path + ": checkpoint has " + std::to_string(nw) + " walls, the run has " +
+                   std::to_string(sim.walls().size()));
+  }
+  for (auto& wall : sim.walls()) {
+    for (int k = 0; k < 3; ++k) wall.point[k] = r.get<double>();
+    for (int k = 0; k < 3; ++k) wall.velocity[k] = r.get<double>();
+  }
+  Simulation::History hist;
+  const uint64_t nh = r.get<uint64_t>();
+  for (uint64_t k = 0; k < nh; ++k) {
+    const uint64_t key = r.get<uint64_t>();
+    Vec3 v;
+    for (int c = 0; c < 3; ++c) v[c] = r.get<double>();
+    hist[key] = v;
+  }
+  const double t = r.get<double>();
+  const int64_t step = r.get<int64_t>();
+  const double dt = r.get<double>();
+  if (sim.options().dt > 0 && dt != sim.options().dt) {
+    throw DemError(path + ": checkpoint dt " + std::to_string(dt) + " s differs from the run's " +
+                   std::to_string(sim.options().dt) + " s");
+  }
+  sim.restore(std::move(p), std::move(hist), t, step, dt);
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack

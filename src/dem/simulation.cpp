@@ -1,0 +1,208 @@
+#include "agri_machine_stack/dem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace agri_machine_stack {
+namespace dem {
+
+Simulation::Simulation(MaterialTable materials, const SimulationOptions& opt)
+    : mat_(std::move(materials)), opt_(opt) {
+  if (!mat_.finalised()) mat_.finalise();
+  if (opt.dt < 0 || !(opt.rayleigh_fraction > 0 && opt.rayleigh_fraction <= 1)) {
+    throw DemError("dt must be >= 0 and rayleigh_fraction in (0, 1]");
+  }
+}
+
+void Simulation::addWall(const PlaneWall& w) {
+  if (w.species < 0 || static_cast<size_t>(w.species) >= mat_.count()) throw DemError("wall species unknown");
+  PlaneWall n = w;
+  n.normal.normalize();
+  walls_.push_back(n);
+}
+
+void Simulation::initialise() {
+  if (p_.size() == 0) throw DemError("no particles to simulate");
+  double rmin = 1e300, tr = 1e300;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    rmin = std::min(rmin, p_.radius[i]);
+    tr = std::min(tr, rayleighTime(mat_.species(p_.species[i]), p_.radius[i]));
+  }
+  dt_ = opt_.dt > 0 ? opt_.dt : opt_.rayleigh_fraction * tr;
+  nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin);
+  nl_->build(p_);
+  StepStats s;
+  computeForces(s);  // forces at t = 0 for the first half kick
+}
+
+void Simulation::restore(Particles p, History h, double t, long step, double dt) {
+  if (p.size() == 0) throw DemError("restore: no particles");
+  p_ = std::move(p);
+  history_ = std::move(h);
+  t_ = t;
+  step_ = step;
+  dt_ = dt;
+  double rmin = 1e300;
+  for (double r : p_.radius) rmin = std::min(rmin, r);
+  nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin);
+  nl_->build(p_);
+}
+
+void Simulation::halfKick() {
+  const double h = 0.5 * dt_;
+  const size_t n = p_.size();
+  for (size_t i = 0; i < n; ++i) {
+    const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
+    p_.vx[i] += a * p_.fx[i];
+    p_.vy[i] += a * p_.fy[i];
+    p_.vz[i] += a * p_.fz[i];
+    p_.wx[i] += b * p_.tx[i];
+    p_.wy[i] += b * p_.ty[i];
+    p_.wz[i] += b * p_.tz[i];
+  }
+}
+
+void Simulation::drift() {
+  const size_t n = p_.size();
+  for (size_t i = 0; i < n; ++i) {
+    p_.x[i] += dt_ * p_.vx[i];
+    p_.y[i] += dt_ * p_.vy[i];
+    p_.z[i] += dt_ * p_.vz[i];
+  }
+}
+
+void Simulation::pairForce(uint32_t i, uint32_t j, History& next, StepStats& s) {
+  const Vec3 d = p_.position(i) - p_.position(j);
+  const double dist = d.norm();
+  const double ri = p_.radius[i], rj = p_.radius[j];
+  const double overlap = ri + rj - dist;
+  if (overlap <= 0.0 || dist <= 0.0) return;
+  ContactInput c;
+  c.normal = d / dist;
+  c.overlap = overlap;
+  c.r_eff = ri * rj / (ri + rj);
+  c.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
+  const Vec3 wi = p_.spin(i), wj = p_.spin(j);
+  c.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * c.normal) - wj.cross(rj * c.normal);
+  const PairParameters& pp = mat_.pair(p_.species[i], p_.species[j]);
+  const uint64_t key = pairKey(i, j);
+  auto it = history_.find(key);
+  Vec3 xi = it == history_.end() ? Vec3::Zero() : it->second;
+  const ContactForce f = hertzMindlin(pp, c, dt_, xi);
+  next[key] = xi;
+  p_.addForce(i, f.force);
+  p_.addForce(j, -f.force);
+  p_.addTorque(i, (-ri * c.normal).cross(f.tangential));
+  p_.addTorque(j, (rj * c.normal).cross(-f.tangential));
+  p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, ri, wi));
+  p_.addTorque(j, ConstantTorqueRolling::torque(pp, f.normal_magnitude, rj, wj));
+  ++s.contacts;
+}
+
+void Simulation::wallForce(uint32_t i, size_t w, History& next, StepStats& s) {
+  const PlaneWall& wall = walls_[w];
+  const double r = p_.radius[i];
+  const double dist = (p_.position(i) - wall.point).dot(wall.normal);
+  const double overlap = r - dist;
+  if (overlap <= 0.0) return;
+  ContactInput c;
+  c.normal = wall.normal;
+  c.overlap = overlap;
+  c.r_eff = r;
+  c.m_eff = p_.mass[i];
+  const Vec3 wi = p_.spin(i);
+  c.v_rel = p_.velocity(i) - wall.velocity + wi.cross(-r * c.normal);
+  const PairParameters& pp = mat_.pair(p_.species[i], wall.species);
+  const uint64_t key = pairKey(i, 0x80000000u + static_cast<uint32_t>(w));
+  auto it = history_.find(key);
+  Vec3 xi = it == history_.end() ? Vec3::Zero() : it->second;
+  const ContactForce f = hertzMindlin(pp, c, dt_, xi);
+  next[key] = xi;
+  p_.addForce(i, f.force);
+  p_.addTorque(i, (-r * c.normal).cross(f.tangential));
+  p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, r, wi));
+  ++s.contacts;
+}
+
+void Simulation::computeForces(StepStats& s) {
+  const size_t n = p_.size();
+  for (size_t i = 0; i < n; ++i) {
+    p_.fx[i] = p_.mass[i] * opt_.gravity.x();
+    p_.fy[i] = p_.mass[i] * opt_.gravity.y();
+    p_.fz[i] = p_.mass[i] * opt_.gravity.z();
+    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+  }
+  History next;
+  next.reserve(history_.size() + 16);
+  for (const auto& pr : nl_->pairs()) pairForce(pr.first, pr.second, next, s);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, next, s);
+  }
+  history_.swap(next);  // contacts that ended forget their history
+}
+
+void Simulation::checkBlowUp() const {
+  const double vmax2 = opt_.max_speed * opt_.max_speed;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+    if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2) {
+      std::ostringstream s;
+      s << "blow-up at step " << step_ << " (t = " << t_ << " s): particle " << i << " has speed "
+        << std::sqrt(v2) << " m/s (limit " << opt_.max_speed << "); reduce dt (now " << dt_ << " s)";
+      throw DemError(s.str());
+    }
+  }
+}
+
+StepStats Simulation::step() {
+  StepStats s;
+  halfKick();
+  drift();
+  if (nl_->needsRebuild(p_)) {
+    nl_->build(p_);
+    s.rebuilt = true;
+  }
+  computeForces(s);
+  halfKick();
+  t_ += dt_;
+  ++step_;
+  checkBlowUp();
+  return s;
+}
+
+void Simulation::run(long steps) {
+  for (long k = 0; k < steps; ++k) step();
+}
+
+double Simulation::kineticEnergy() const {
+  double e = 0.0;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    e += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+    e += 0.5 / p_.inv_inertia[i] * (p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i]);
+  }
+  return e;
+}
+
+double Simulation::totalEnergy() const {
+  double e = kineticEnergy();
+  for (size_t i = 0; i < p_.size(); ++i) e -= p_.mass[i] * opt_.gravity.dot(p_.position(i));
+  for (const auto& pr : nl_->pairs()) {
+    const uint32_t i = pr.first, j = pr.second;
+    const double ov = p_.radius[i] + p_.radius[j] - (p_.position(i) - p_.position(j)).norm();
+    if (ov > 0) {
+      const double re = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+      e += hertzEnergy(mat_.pair(p_.species[i], p_.species[j]), re, ov);
+    }
+  }
+  for (size_t i = 0; i < p_.size(); ++i) {
+    for (const auto& w : walls_) {
+      const double ov = p_.radius[i] - (p_.position(i) - w.point).dot(w.normal);
+      if (ov > 0) e += hertzEnergy(mat_.pair(p_.species[i], w.species), p_.radius[i], ov);
+    }
+  }
+  return e;
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack

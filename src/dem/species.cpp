@@ -1,0 +1,86 @@
+#include "agri_machine_stack/dem/species.hpp"
+
+#include <cmath>
+
+namespace agri_machine_stack {
+namespace dem {
+
+double dampingRatio(double e) {
+  if (e >= 1.0) return 0.0;
+  const double l = std::log(e);
+  return l / std::sqrt(l * l + M_PI * M_PI);
+}
+
+int MaterialTable::addSpecies(const Species& s) {
+  if (n_ > 0) throw DemError("species \"" + s.name + "\": the material table is already finalised");
+  if (!(s.density > 0) || !(s.shear_modulus > 0) || !(s.poisson > -1.0 && s.poisson < 0.5)) {
+    throw DemError("species \"" + s.name + "\": density and shear modulus must be > 0 and the "
+                   "Poisson ratio in (-1, 0.5)");
+  }
+  for (const auto& o : species_) {
+    if (o.name == s.name) throw DemError("species \"" + s.name + "\" is defined twice");
+  }
+  species_.push_back(s);
+  const size_t n = species_.size();
+  interactions_.assign(n * n, Interaction{});
+  set_.assign(n * n, false);
+  return static_cast<int>(n - 1);
+}
+
+int MaterialTable::index(const std::string& name) const {
+  for (size_t i = 0; i < species_.size(); ++i) {
+    if (species_[i].name == name) return static_cast<int>(i);
+  }
+  throw DemError("unknown species \"" + name + "\"");
+}
+
+void MaterialTable::setInteraction(int a, int b, const Interaction& in) {
+  const size_t n = species_.size();
+  if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n) {
+    throw DemError("interaction between unknown species");
+  }
+  if (!(in.restitution > 0.0 && in.restitution <= 1.0) || in.friction < 0 || in.rolling_friction < 0) {
+    throw DemError("interaction " + species_[a].name + "-" + species_[b].name +
+                   ": restitution must be in (0, 1], frictions >= 0");
+  }
+  interactions_[a * n + b] = interactions_[b * n + a] = in;
+  set_[a * n + b] = set_[b * n + a] = true;
+}
+
+const Interaction& MaterialTable::interaction(int a, int b) const {
+  return interactions_[static_cast<size_t>(a) * species_.size() + b];
+}
+
+void MaterialTable::finalise() {
+  const size_t n = species_.size();
+  if (n == 0) throw DemError("no species defined");
+  pairs_.resize(n * n);
+  for (size_t a = 0; a < n; ++a) {
+    for (size_t b = 0; b < n; ++b) {
+      if (!set_[a * n + b]) {
+        throw DemError("no interaction defined for " + species_[a].name + "-" + species_[b].name);
+      }
+      const Species& s1 = species_[a];
+      const Species& s2 = species_[b];
+      const double e1 = s1.youngs(), e2 = s2.youngs();
+      PairParameters p;
+      p.e_star = 1.0 / ((1 - s1.poisson * s1.poisson) / e1 + (1 - s2.poisson * s2.poisson) / e2);
+      p.g_star = 1.0 / (2 * (2 - s1.poisson) * (1 + s1.poisson) / e1 +
+                        2 * (2 - s2.poisson) * (1 + s2.poisson) / e2);
+      const Interaction& in = interactions_[a * n + b];
+      p.beta = dampingRatio(in.restitution);
+      p.friction = in.friction;
+      p.rolling_friction = in.rolling_friction;
+      p.restitution = in.restitution;
+      pairs_[a * n + b] = p;
+    }
+  }
+  n_ = n;
+}
+
+double rayleighTime(const Species& s, double r) {
+  return M_PI * r * std::sqrt(s.density / s.shear_modulus) / (0.1631 * s.poisson + 0.8766);
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
