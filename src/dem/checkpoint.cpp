@@ -89,6 +89,17 @@ void saveCheckpoint(const Simulation& sim, const std::string& path) {
     w.put(h.first);
     for (int k = 0; k < 3; ++k) w.put(h.second[k]);
   }
+  w.put<uint64_t>(sim.bonds().size());
+  for (const auto& b : sim.bonds()) {
+    w.put(b.i);
+    w.put(b.j);
+    w.put(b.state.normal_force);
+    for (int k = 0; k < 3; ++k) w.put(b.state.shear_force[k]);
+    w.put(b.state.twist_moment);
+    for (int k = 0; k < 3; ++k) w.put(b.state.bend_moment[k]);
+    w.put<uint8_t>(b.state.broken ? 1 : 0);
+    w.put<uint8_t>(b.state.broke_in_tension ? 1 : 0);
+  }
   w.put(sim.time());
   w.put<int64_t>(sim.stepCount());
   w.put(sim.dt());
@@ -150,6 +161,21 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     Vec3 v;
     for (int c = 0; c < 3; ++c) v[c] = r.get<double>();
     hist[key] = v;
+  }
+  const uint64_t nb = r.get<uint64_t>();
+  if (nb != sim.bonds().size()) {
+    throw DemError(path + ": checkpoint has " + std::to_string(nb) + " bonds, the run has " +
+                   std::to_string(sim.bonds().size()));
+  }
+  for (auto& b : sim.bonds()) {
+    const uint32_t i = r.get<uint32_t>(), j = r.get<uint32_t>();
+    if (i != b.i || j != b.j) throw DemError(path + ": checkpoint bonds differ from the run's");
+    b.state.normal_force = r.get<double>();
+    for (int k = 0; k < 3; ++k) b.state.shear_force[k] = r.get<double>();
+    b.state.twist_moment = r.get<double>();
+    for (int k = 0; k < 3; ++k) b.state.bend_moment[k] = r.get<double>();
+    b.state.broken = r.get<uint8_t>() != 0;
+    b.state.broke_in_tension = r.get<uint8_t>() != 0;
   }
   const double t = r.get<double>();
   const int64_t step = r.get<int64_t>();

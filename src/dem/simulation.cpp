@@ -22,6 +22,71 @@ void Simulation::addWall(const PlaneWall& w) {
   walls_.push_back(n);
 }
 
+void Simulation::addBond(uint32_t i, uint32_t j, const BondParameters& bp) {
+  if (i >= p_.size() || j >= p_.size() || i == j) throw DemError("a bond needs two distinct existing particles");
+  bonds_.push_back(Bond{std::min(i, j), std::max(i, j), ParallelBond(bp, p_.radius[i], p_.radius[j]), BondState{}});
+}
+
+size_t Simulation::bondTouching(int species, const BondParameters& bp, double gap) {
+  NeighborList nl(std::max(gap, 1e-9));
+  nl.build(p_);
+  size_t n = 0;
+  for (const auto& pr : nl.pairs()) {
+    const uint32_t i = pr.first, j = pr.second;
+    if (p_.species[i] != species || p_.species[j] != species) continue;
+    const double d = (p_.position(i) - p_.position(j)).norm();
+    if (d - p_.radius[i] - p_.radius[j] < gap) {
+      addBond(i, j, bp);
+      ++n;
+    }
+  }
+  return n;
+}
+
+size_t Simulation::brokenBonds() const {
+  size_t n = 0;
+  for (const auto& b : bonds_) n += b.state.broken ? 1 : 0;
+  return n;
+}
+
+std::vector<uint32_t> Simulation::clusters() const {
+  std::vector<uint32_t> parent(p_.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<uint32_t>(i);
+  auto find = [&](uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& b : bonds_) {
+    if (b.state.broken) continue;
+    const uint32_t a = find(b.i), c = find(b.j);
+    if (a != c) parent[std::max(a, c)] = std::min(a, c);
+  }
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = find(static_cast<uint32_t>(i));
+  return parent;
+}
+
+void Simulation::bondForce(Bond& b) {
+  if (b.state.broken) return;
+  const uint32_t i = b.i, j = b.j;
+  const Vec3 d = p_.position(i) - p_.position(j);
+  const double dist = d.norm();
+  if (dist <= 0.0) return;
+  const Vec3 n = d / dist;
+  const double ri = p_.radius[i], rj = p_.radius[j];
+  const Vec3 wi = p_.spin(i), wj = p_.spin(j);
+  BondKinematics k;
+  k.normal = n;
+  k.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * n) - wj.cross(rj * n);
+  k.w_rel = wi - wj;
+  if (!b.model.update(b.state, k, dt_)) return;
+  const Vec3 f = b.state.normal_force * n + b.state.shear_force;
+  const Vec3 m = b.state.twist_moment * n + b.state.bend_moment;
+  p_.addForce(i, f);
+  p_.addForce(j, -f);
+  p_.addTorque(i, (-ri * n).cross(b.state.shear_force) + m);
+  p_.addTorque(j, (rj * n).cross(-b.state.shear_force) - m);
+}
+
 void Simulation::initialise() {
   if (p_.size() == 0) throw DemError("no particles to simulate");
   double rmin = 1e300, tr = 1e300;
@@ -136,6 +201,7 @@ void Simulation::computeForces(StepStats& s) {
   History next;
   next.reserve(history_.size() + 16);
   for (const auto& pr : nl_->pairs()) pairForce(pr.first, pr.second, next, s);
+  for (auto& b : bonds_) bondForce(b);
   for (size_t i = 0; i < n; ++i) {
     for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, next, s);
   }

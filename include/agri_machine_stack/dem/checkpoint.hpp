@@ -15,8 +15,8 @@ constexpr uint32_t kCheckpointVersion = 1;
 /// Writes atomically (a temporary file renamed into place). Throws DemError.
 void saveCheckpoint(const Simulation& sim, const std::string& path);
 
-/// Restores into a simulation built with the same materials, options and walls (the wall
-/// count is checked); call it instead of initialise(). Throws DemError naming the file and
+/// Restores into a simulation built with the same materials, options, walls and bonds (their
+/// counts are checked; bond states come from the file); call it instead of initialise(). Throws DemError naming the file and
 /// what is wrong: unreadable, not a checkpoint, another version, truncated, bad checksum.
 void loadCheckpoint(Simulation& sim, const std::string& path);
 

@@ -11,6 +11,7 @@
 
 #include "agri_machine_stack/dem/contact_models.hpp"
 #include "agri_machine_stack/dem/neighbor_list.hpp"
+#include "agri_machine_stack/dem/parallel_bond.hpp"
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
 
@@ -23,6 +24,13 @@ struct PlaneWall {
   Vec3 normal = Vec3::UnitZ();
   int species = 0;
   Vec3 velocity = Vec3::Zero();
+};
+
+/// A bond between two particles (kept apart from the contact history).
+struct Bond {
+  uint32_t i = 0, j = 0;
+  ParallelBond model;
+  BondState state;
 };
 
 struct SimulationOptions {
@@ -47,6 +55,17 @@ class Simulation {
   const Particles& particles() const { return p_; }
   void addWall(const PlaneWall& w);
   std::vector<PlaneWall>& walls() { return walls_; }
+
+  /// Bonds i and j (EDEM bond formation). Throws DemError for unknown indices.
+  void addBond(uint32_t i, uint32_t j, const BondParameters& p);
+  /// Bonds every pair of the given species whose gap is below `gap` (m); returns the count.
+  size_t bondTouching(int species, const BondParameters& p, double gap);
+  const std::vector<Bond>& bonds() const { return bonds_; }
+  std::vector<Bond>& bonds() { return bonds_; }
+  size_t brokenBonds() const;
+  /// Cluster id of every particle from the intact bonds (union-find); unbonded particles are
+  /// clusters of one.
+  std::vector<uint32_t> clusters() const;
 
   /// Call after adding particles: fixes dt and the skin and builds the neighbour list.
   void initialise();
@@ -80,12 +99,14 @@ class Simulation {
   void computeForces(StepStats& s);
   void pairForce(uint32_t i, uint32_t j, History& next, StepStats& s);
   void wallForce(uint32_t i, size_t w, History& next, StepStats& s);
+  void bondForce(Bond& b);
   void checkBlowUp() const;
 
   MaterialTable mat_;
   SimulationOptions opt_;
   Particles p_;
   std::vector<PlaneWall> walls_;
+  std::vector<Bond> bonds_;
   std::unique_ptr<NeighborList> nl_;
   History history_;
   double dt_ = 0.0, t_ = 0.0;
