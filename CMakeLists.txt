@@ -64,7 +64,8 @@ add_library(ams_core
   src/dem/neighbor_list.cpp
   src/dem/simulation.cpp
   src/dem/checkpoint.cpp
-  src/dem/parallel_bond.cpp)
+  src/dem/parallel_bond.cpp
+  src/dem/clump.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}

@@ -100,6 +100,18 @@ void saveCheckpoint(const Simulation& sim, const std::string& path) {
     w.put<uint8_t>(b.state.broken ? 1 : 0);
     w.put<uint8_t>(b.state.broke_in_tension ? 1 : 0);
   }
+  w.put<uint64_t>(sim.clumps().size());
+  for (const auto& c : sim.clumps()) {
+    for (int k = 0; k < 3; ++k) w.put(c.x[k]);
+    for (int k = 0; k < 3; ++k) w.put(c.v[k]);
+    w.put(c.q.w());
+    w.put(c.q.x());
+    w.put(c.q.y());
+    w.put(c.q.z());
+    for (int k = 0; k < 3; ++k) w.put(c.angular_momentum[k]);
+    for (int k = 0; k < 3; ++k) w.put(c.force[k]);
+    for (int k = 0; k < 3; ++k) w.put(c.torque[k]);
+  }
   w.put(sim.time());
   w.put<int64_t>(sim.stepCount());
   w.put(sim.dt());
@@ -176,6 +188,20 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     for (int k = 0; k < 3; ++k) b.state.bend_moment[k] = r.get<double>();
     b.state.broken = r.get<uint8_t>() != 0;
     b.state.broke_in_tension = r.get<uint8_t>() != 0;
+  }
+  const uint64_t nc = r.get<uint64_t>();
+  if (nc != sim.clumps().size()) {
+    throw DemError(path + ": checkpoint has " + std::to_string(nc) + " clumps, the run has " +
+                   std::to_string(sim.clumps().size()));
+  }
+  for (auto& c : sim.clumps()) {
+    for (int k = 0; k < 3; ++k) c.x[k] = r.get<double>();
+    for (int k = 0; k < 3; ++k) c.v[k] = r.get<double>();
+    const double qw = r.get<double>(), qx = r.get<double>(), qy = r.get<double>(), qz = r.get<double>();
+    c.q = Eigen::Quaterniond(qw, qx, qy, qz);
+    for (int k = 0; k < 3; ++k) c.angular_momentum[k] = r.get<double>();
+    for (int k = 0; k < 3; ++k) c.force[k] = r.get<double>();
+    for (int k = 0; k < 3; ++k) c.torque[k] = r.get<double>();
   }
   const double t = r.get<double>();
   const int64_t step = r.get<int64_t>();

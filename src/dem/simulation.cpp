@@ -1,5 +1,6 @@
 #include "agri_machine_stack/dem/simulation.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,6 +21,33 @@ void Simulation::addWall(const PlaneWall& w) {
   PlaneWall n = w;
   n.normal.normalize();
   walls_.push_back(n);
+}
+
+size_t Simulation::addClump(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                            double density, int species, const Vec3& v, const Vec3& omega) {
+  const MassProperties mp = unionMassProperties(centres, radii, density);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(mp.inertia);
+  Eigen::Matrix3d axes = es.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  Clump c;
+  c.mass = mp.mass;
+  c.inertia_principal = es.eigenvalues();
+  c.x = mp.centre;
+  c.v = v;
+  c.q = Eigen::Quaterniond(axes);
+  c.angular_momentum = axes * c.inertia_principal.asDiagonal() * axes.transpose() * omega;
+  for (size_t k = 0; k < centres.size(); ++k) {
+    const size_t i = p_.add(centres[k], radii[k], density, species);
+    p_.mass[i] = mp.mass;  // contacts see the body's mass (LIGGGHTS multisphere)
+    p_.inv_mass[i] = 1.0 / mp.mass;
+    c.members.push_back(static_cast<uint32_t>(i));
+    c.body_offsets.push_back(axes.transpose() * (centres[k] - mp.centre));
+  }
+  clump_of_.resize(p_.size(), -1);
+  for (uint32_t i : c.members) clump_of_[i] = static_cast<int32_t>(clumps_.size());
+  c.placeMembers(p_);
+  clumps_.push_back(c);
+  return clumps_.size() - 1;
 }
 
 void Simulation::addBond(uint32_t i, uint32_t j, const BondParameters& bp) {
@@ -117,7 +145,10 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt)
 void Simulation::halfKick() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
+  clump_of_.resize(n, -1);
+  for (auto& c : clumps_) c.halfKick(dt_);
   for (size_t i = 0; i < n; ++i) {
+    if (clump_of_[i] >= 0) continue;
     const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
     p_.vx[i] += a * p_.fx[i];
     p_.vy[i] += a * p_.fy[i];
@@ -130,7 +161,12 @@ void Simulation::halfKick() {
 
 void Simulation::drift() {
   const size_t n = p_.size();
+  for (auto& c : clumps_) {
+    c.drift(dt_);
+    c.placeMembers(p_);
+  }
   for (size_t i = 0; i < n; ++i) {
+    if (clump_of_[i] >= 0) continue;
     p_.x[i] += dt_ * p_.vx[i];
     p_.y[i] += dt_ * p_.vy[i];
     p_.z[i] += dt_ * p_.vz[i];
@@ -138,6 +174,7 @@ void Simulation::drift() {
 }
 
 void Simulation::pairForce(uint32_t i, uint32_t j, History& next, StepStats& s) {
+  if (i < clump_of_.size() && clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]) return;  // same body
   const Vec3 d = p_.position(i) - p_.position(j);
   const double dist = d.norm();
   const double ri = p_.radius[i], rj = p_.radius[j];
@@ -206,6 +243,17 @@ void Simulation::computeForces(StepStats& s) {
     for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, next, s);
   }
   history_.swap(next);  // contacts that ended forget their history
+  // Clumps gather their members' forces and torques (members carry no own gravity).
+  for (auto& c : clumps_) {
+    c.force = c.mass * opt_.gravity;
+    c.torque.setZero();
+    for (uint32_t i : c.members) {
+      const Vec3 f(p_.fx[i] - p_.mass[i] * opt_.gravity.x(), p_.fy[i] - p_.mass[i] * opt_.gravity.y(),
+                   p_.fz[i] - p_.mass[i] * opt_.gravity.z());
+      c.force += f;
+      c.torque += (p_.position(i) - c.x).cross(f) + Vec3(p_.tx[i], p_.ty[i], p_.tz[i]);
+    }
+  }
 }
 
 void Simulation::checkBlowUp() const {
@@ -243,7 +291,9 @@ void Simulation::run(long steps) {
 
 double Simulation::kineticEnergy() const {
   double e = 0.0;
+  for (const auto& c : clumps_) e += 0.5 * c.mass * c.v.squaredNorm() + c.rotationalEnergy();
   for (size_t i = 0; i < p_.size(); ++i) {
+    if (i < clump_of_.size() && clump_of_[i] >= 0) continue;
     e += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
     e += 0.5 / p_.inv_inertia[i] * (p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i]);
   }
@@ -252,7 +302,11 @@ double Simulation::kineticEnergy() const {
 
 double Simulation::totalEnergy() const {
   double e = kineticEnergy();
-  for (size_t i = 0; i < p_.size(); ++i) e -= p_.mass[i] * opt_.gravity.dot(p_.position(i));
+  for (const auto& c : clumps_) e -= c.mass * opt_.gravity.dot(c.x);
+  for (size_t i = 0; i < p_.size(); ++i) {
+    if (i < clump_of_.size() && clump_of_[i] >= 0) continue;
+    e -= p_.mass[i] * opt_.gravity.dot(p_.position(i));
+  }
   for (const auto& pr : nl_->pairs()) {
     const uint32_t i = pr.first, j = pr.second;
     const double ov = p_.radius[i] + p_.radius[j] - (p_.position(i) - p_.position(j)).norm();

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "agri_machine_stack/dem/clump.hpp"
 #include "agri_machine_stack/dem/contact_models.hpp"
 #include "agri_machine_stack/dem/neighbor_list.hpp"
 #include "agri_machine_stack/dem/parallel_bond.hpp"
@@ -55,6 +56,15 @@ class Simulation {
   const Particles& particles() const { return p_; }
   void addWall(const PlaneWall& w);
   std::vector<PlaneWall>& walls() { return walls_; }
+
+  /// Adds a rigid clump of spheres (a straw): member particles are created at the given
+  /// world centres; mass and inertia come from the union of the spheres. Member particles
+  /// carry the clump's mass for their contacts. Returns the clump index.
+  size_t addClump(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                  double density, int species, const Vec3& v = Vec3::Zero(),
+                  const Vec3& omega = Vec3::Zero());
+  const std::vector<Clump>& clumps() const { return clumps_; }
+  std::vector<Clump>& clumps() { return clumps_; }
 
   /// Bonds i and j (EDEM bond formation). Throws DemError for unknown indices.
   void addBond(uint32_t i, uint32_t j, const BondParameters& p);
@@ -107,6 +117,8 @@ class Simulation {
   Particles p_;
   std::vector<PlaneWall> walls_;
   std::vector<Bond> bonds_;
+  std::vector<Clump> clumps_;
+  std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
   std::unique_ptr<NeighborList> nl_;
   History history_;
   double dt_ = 0.0, t_ = 0.0;
