@@ -21,6 +21,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg
   OperatingPointRecommendation.msg SeedDrop.msg SpacingFigures.msg RowUniformity.msg
@@ -65,11 +67,12 @@ add_library(ams_core
   src/dem/simulation.cpp
   src/dem/checkpoint.cpp
   src/dem/parallel_bond.cpp
-  src/dem/clump.cpp)
+  src/dem/clump.cpp
+  src/dem/tool_mesh.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
-                      nlohmann_json::nlohmann_json yaml-cpp nlopt)
+                      nlohmann_json::nlohmann_json yaml-cpp nlopt PkgConfig::BULLET)
 
 # ---- ROS wrappers -------------------------------------------------------------------------
 add_library(ams_ros

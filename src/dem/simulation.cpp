@@ -50,6 +50,51 @@ size_t Simulation::addClump(const std::vector<Vec3>& centres, const std::vector<
   return clumps_.size() - 1;
 }
 
+size_t Simulation::addTool(std::shared_ptr<ToolMesh> tool) {
+  if (!tool || tool->species() < 0 || static_cast<size_t>(tool->species()) >= mat_.count()) {
+    throw DemError("tool species unknown");
+  }
+  tools_.push_back(std::move(tool));
+  return tools_.size() - 1;
+}
+
+void Simulation::toolForces(History& next, StepStats& s) {
+  for (size_t k = 0; k < tools_.size(); ++k) {
+    ToolMesh& tool = *tools_[k];
+    tool.force.setZero();
+    tool.torque.setZero();
+    Vec3 lo, hi;
+    tool.worldBounds(lo, hi);
+    for (size_t i = 0; i < p_.size(); ++i) {
+      const double r = p_.radius[i];
+      const Vec3 c = p_.position(i);
+      if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
+      Vec3 n, point;
+      double overlap = 0.0;
+      if (!tool.contact(c, r, n, overlap, point)) continue;
+      ContactInput in;
+      in.normal = n;
+      in.overlap = overlap;
+      in.r_eff = r;
+      in.m_eff = p_.mass[i];
+      const Vec3 w = p_.spin(i);
+      in.v_rel = p_.velocity(i) + w.cross(-r * n) - tool.velocityAt(point);
+      const PairParameters& pp = mat_.pair(p_.species[i], tool.species());
+      const uint64_t key = pairKey(static_cast<uint32_t>(i), 0xC0000000u + static_cast<uint32_t>(k));
+      auto it = history_.find(key);
+      Vec3 xi = it == history_.end() ? Vec3::Zero() : it->second;
+      const ContactForce f = hertzMindlin(pp, in, dt_, xi);
+      next[key] = xi;
+      p_.addForce(i, f.force);
+      p_.addTorque(i, (-r * n).cross(f.tangential));
+      p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, r, w));
+      tool.force -= f.force;
+      tool.torque += (point - tool.axis_point).cross(-f.force);
+      ++s.contacts;
+    }
+  }
+}
+
 void Simulation::addBond(uint32_t i, uint32_t j, const BondParameters& bp) {
   if (i >= p_.size() || j >= p_.size() || i == j) throw DemError("a bond needs two distinct existing particles");
   bonds_.push_back(Bond{std::min(i, j), std::max(i, j), ParallelBond(bp, p_.radius[i], p_.radius[j]), BondState{}});
@@ -242,6 +287,7 @@ void Simulation::computeForces(StepStats& s) {
   for (size_t i = 0; i < n; ++i) {
     for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, next, s);
   }
+  toolForces(next, s);
   history_.swap(next);  // contacts that ended forget their history
   // Clumps gather their members' forces and torques (members carry no own gravity).
   for (auto& c : clumps_) {

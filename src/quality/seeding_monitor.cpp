@@ -21,9 +21,13 @@ SeedingMonitor::SeedingMonitor(const MonitorConfig& cfg) : cfg_(cfg) {
 
 void SeedingMonitor::reset() {
   for (auto& kv : rows_) {
-    const MonitorRowConfig c = kv.second.cfg;
-    kv.second = Row{};
-    kv.second.cfg = c;
+    Row& r = kv.second;
+    r.has_last = false;
+    r.last_time = 0.0;
+    r.seeds = 0;
+    r.excluded = 0;
+    r.all.clear();
+    r.window.clear();
   }
   pending_.clear();
   speed_.clear();

@@ -13,6 +13,7 @@
 #include "agri_machine_stack/dem/contact_models.hpp"
 #include "agri_machine_stack/dem/neighbor_list.hpp"
 #include "agri_machine_stack/dem/parallel_bond.hpp"
+#include "agri_machine_stack/dem/tool_mesh.hpp"
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
 
@@ -66,6 +67,10 @@ class Simulation {
   const std::vector<Clump>& clumps() const { return clumps_; }
   std::vector<Clump>& clumps() { return clumps_; }
 
+  /// Adds a kinematic tool; move it with ToolMesh::setMotion before each step.
+  size_t addTool(std::shared_ptr<ToolMesh> tool);
+  const std::vector<std::shared_ptr<ToolMesh>>& tools() const { return tools_; }
+
   /// Bonds i and j (EDEM bond formation). Throws DemError for unknown indices.
   void addBond(uint32_t i, uint32_t j, const BondParameters& p);
   /// Bonds every pair of the given species whose gap is below `gap` (m); returns the count.
@@ -110,6 +115,7 @@ class Simulation {
   void pairForce(uint32_t i, uint32_t j, History& next, StepStats& s);
   void wallForce(uint32_t i, size_t w, History& next, StepStats& s);
   void bondForce(Bond& b);
+  void toolForces(History& next, StepStats& s);
   void checkBlowUp() const;
 
   MaterialTable mat_;
@@ -118,6 +124,7 @@ class Simulation {
   std::vector<PlaneWall> walls_;
   std::vector<Bond> bonds_;
   std::vector<Clump> clumps_;
+  std::vector<std::shared_ptr<ToolMesh>> tools_;
   std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
   std::unique_ptr<NeighborList> nl_;
   History history_;

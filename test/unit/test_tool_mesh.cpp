@@ -1,0 +1,111 @@
+// Tool meshes: closest points by hand, STL reading, a sphere resting on a mesh floor, and
+// the force, torque and power a moving plate takes from a particle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "agri_machine_stack/dem/simulation.hpp"
+
+using namespace agri_machine_stack::dem;
+
+TEST(ToolMesh, ClosestPointOnTriangleByHand) {
+  const Triangle t{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  EXPECT_NEAR((closestPointOnTriangle(Vec3(0.2, 0.2, 3), t) - Vec3(0.2, 0.2, 0)).norm(), 0, 1e-15);  // face
+  EXPECT_NEAR((closestPointOnTriangle(Vec3(0.5, -2, 1), t) - Vec3(0.5, 0, 0)).norm(), 0, 1e-15);     // edge ab
+  EXPECT_NEAR((closestPointOnTriangle(Vec3(-1, -1, 0), t) - Vec3(0, 0, 0)).norm(), 0, 1e-15);        // vertex a
+  EXPECT_NEAR((closestPointOnTriangle(Vec3(1, 1, 0), t) - Vec3(0.5, 0.5, 0)).norm(), 0, 1e-15);      // edge bc
+}
+
+TEST(ToolMesh, ReadsAsciiAndBinaryStl) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/t.stl") << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1000 0 0\n"
+                                   "vertex 0 1000 0\nendloop\nendfacet\nendsolid t\n";
+  const auto a = loadStl(dir + "/t.stl", 0.001);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NEAR(a[0].b.x(), 1.0, 1e-12);
+  {
+    std::ofstream b(dir + "/b.stl", std::ios::binary);
+    char header[80] = {};
+    b.write(header, 80);
+    const uint32_t n = 2;
+    b.write(reinterpret_cast<const char*>(&n), 4);
+    for (int k = 0; k < 2; ++k) {
+      const float rec[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, static_cast<float>(k)};
+      b.write(reinterpret_cast<const char*>(rec), sizeof rec);
+      const uint16_t attr = 0;
+      b.write(reinterpret_cast<const char*>(&attr), 2);
+    }
+  }
+  const auto bin = loadStl(dir + "/b.stl");
+  ASSERT_EQ(bin.size(), 2u);
+  EXPECT_NEAR(bin[1].c.z(), 1.0, 1e-7);
+  std::ofstream(dir + "/short.stl") << "xx";
+  EXPECT_THROW(loadStl(dir + "/short.stl"), DemError);
+  EXPECT_THROW(loadStl("/nonexistent.stl"), DemError);
+  EXPECT_EQ(boxMesh(Vec3(1, 1, 1)).size(), 12u);
+}
+
+namespace {
+MaterialTable soilAndSteel() {
+  MaterialTable m;
+  const int s = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
+  const int t = m.addSpecies({"steel", 7860.0, 7.9e10, 0.3});
+  m.setInteraction(s, s, {0.6, 0.5, 0.0});
+  m.setInteraction(s, t, {0.3, 0.6, 0.0});
+  m.setInteraction(t, t, {0.5, 0.5, 0.0});
+  return m;
+}
+}  // namespace
+
+TEST(ToolMesh, SphereRestsOnAMeshFloorWithTheHertzOverlap) {
+  Simulation sim(soilAndSteel(), SimulationOptions{});
+  const double r = 0.005;
+  sim.particles().add(Vec3(0.01, 0.02, r), r, 1280.0, 0);
+  auto floor = std::make_shared<ToolMesh>("floor", boxMesh(Vec3(0.2, 0.2, 0.02)), 1);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Vec3(0, 0, -0.01);
+  floor->setMotion(pose, Vec3::Zero(), Vec3::Zero());
+  sim.addTool(floor);
+  sim.initialise();
+  sim.run(static_cast<long>(0.05 / sim.dt()));
+  const double m = sim.particles().mass[0];
+  const double e1 = 2 * 6e7 * 1.38, e2 = 2 * 7.9e10 * 1.3;
+  const double e_star = 1 / ((1 - 0.38 * 0.38) / e1 + (1 - 0.09) / e2);
+  const double delta = std::pow(3 * m * 9.81 / (4 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  EXPECT_NEAR(r - sim.particles().z[0], delta, 0.01 * delta);
+  // The floor carries the particle's weight.
+  EXPECT_NEAR(floor->force.z(), -m * 9.81, 0.01 * m * 9.81);
+}
+
+TEST(ToolMesh, MovingPlateTakesForceTorqueAndPower) {
+  SimulationOptions o;
+  o.gravity = Vec3::Zero();
+  Simulation sim(soilAndSteel(), o);
+  const double r = 0.005;
+  sim.particles().add(Vec3(0.1, 0.0, 0.0), r, 1280.0, 0);
+  // A 20 x 230 x 100 mm plate centred on the z axis, turning about it at 240 r/min.
+  auto plate = std::make_shared<ToolMesh>("plate", boxMesh(Vec3(0.02, 0.23, 0.1)), 1);
+  sim.addTool(plate);
+  const double w = 240 * M_PI / 30;
+  plate->setAxis(Vec3::Zero(), Vec3::UnitZ());
+  auto place = [&](double t) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(w * t - 0.5, Vec3::UnitZ()).toRotationMatrix();
+    plate->setMotion(pose, Vec3::Zero(), Vec3(0, 0, w));
+  };
+  place(0.0);
+  sim.initialise();
+  double energy_in = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    place(sim.time() + sim.dt());
+    sim.step();
+    energy_in += plate->power() * sim.dt();
+  }
+  // The plate hit the particle: it moves, the work done is positive and about its kinetic
+  // energy plus what damping took (restitution 0.3 keeps the loss below the gain).
+  EXPECT_GT(sim.particles().velocity(0).norm(), 0.5);
+  const double ke = sim.kineticEnergy();
+  EXPECT_GT(energy_in, ke * 0.999);
+  EXPECT_LT(energy_in, 20 * ke);
+}
