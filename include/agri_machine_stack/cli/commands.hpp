@@ -14,6 +14,8 @@ void addDoeCommand(CLI::App& app);
 void addQualityCommands(CLI::App& app);
 /// Registers `agri bag import` and `agri bag sample`.
 void addBagCommands(CLI::App& app);
+/// Registers `agri dem run`.
+void addDemCommand(CLI::App& app);
 /// Registers `agri doe sweep` (on doe) and `agri scenario run` (on app).
 void addSweepCommands(CLI::App& app, CLI::App& doe);
 

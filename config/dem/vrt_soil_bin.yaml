@@ -1,0 +1,45 @@
+# Reduced VRT soil bin (spec section 5) for `agri dem run`: one vertical rotor through a
+# short bin with straw. Units SI. Departures from the study (for minutes of run time on 2
+# cores): bin 0.45 x 0.25 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 20 mm instead of
+# 150 / 350 mm, blade depth 50 mm, 5 cm straw only.
+materials: materials_vrt.yaml   # material set, relative to this file (required)
+seed: 1                         # RNG seed of the bed and straw, default 1
+bed:
+  length: 0.45                  # m along travel, default 0.4
+  width: 0.25                   # m, default 0.25
+  tilled_depth: 0.06            # m, default 0.15
+  pan_depth: 0.02               # m, default 0.03
+  radius_min: 0.0045            # m, default 0.0045
+  radius_max: 0.0055            # m, default 0.0055
+  tilled_porosity: 0.5          # 1, default 0.5 (lattice spacing; the bed settles denser)
+  pan_porosity: 0.4             # 1, default 0.4
+settle:
+  ke_per_particle: 1.0e-8       # J, default 1e-8: settled when the mean kinetic energy per particle is below this
+  max_time: 0.25                # s, default 0.4: settling limit
+  straw_time: 0.08              # s, default 0.15: settling after the straw is laid
+straw:
+  mass_per_area: 0.74962        # kg/m^2, default 0.74962 (749.62 g/m^2)
+  lengths: [0.05]               # m, default [0.05, 0.10, 0.15]: cycled
+  diameter: 0.008               # m, default 0.008
+tool:
+  radius: 0.10                  # m, default 0.10: tip radius R
+  blades: 2                     # default 2: opposed blades
+  blade_height: 0.23            # m, default 0.23: working edge
+  blade_thickness: 0.02         # m, default 0.02
+  blade_width: 0.06             # m, default 0.06: radial width of the plate
+  rpm: 281.5                    # r/min, default 240
+  speed: 1.09                   # m/s, default 1.2
+  depth: 0.05                   # m, default 0.15: below the mean surface
+  start_x: -0.12                # m, default 0: rotor axis at the start (outside the bin: it enters from the end)
+  y: 0.125                      # m, default width / 2
+run:
+  distance: 0.45                # m travelled, default 0.3
+  strip_width: 0.25             # m, default 0.25: worked strip for boxes and flatness
+  box_length: 0.1               # m, default 0.1: straw measuring boxes along the strip
+timestep:
+  rayleigh_fraction: 0.2        # 1, default 0.2 (dt = fraction x smallest Rayleigh time)
+output:
+  dir: results/dem/vrt          # default results/dem
+  heightmap_cell: 0.01          # m, default 0.01
+  vtk_frames: 4                 # default 4 during the pass, plus the final frame
+  progress_s: 2.0               # s of wall time between progress lines, default 2

@@ -1,0 +1,83 @@
+// Soil-bin set-up and measurement: a layered bed generated on a jittered lattice and settled
+// under gravity, straw laid at a mass per area, and the bin's measurements (surface
+// heightmap, straw in measuring boxes, tracer-layer masses, clod sizes, VTK frames). ROS-free.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agri_machine_stack/dem/simulation.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+struct BedSpec {
+  double length = 0.4, width = 0.25;       ///< m, x and y
+  double tilled_depth = 0.15;              ///< m
+  double pan_depth = 0.03;                 ///< m, below the tilled layer
+  double radius_min = 0.0045, radius_max = 0.0055;
+  double tilled_porosity = 0.5, pan_porosity = 0.4;
+  uint64_t seed = 1;
+};
+
+struct BedInfo {
+  size_t first = 0, count = 0;     ///< particle index range of the bed
+  double generated_porosity_tilled = 0.0;
+  double generated_porosity_pan = 0.0;
+};
+
+/// Adds floor and side walls (species `wall`) and the bed's particles: the pan (species
+/// `pan`) from z = 0 to pan_depth, the tilled layer (species `tilled`) above it to
+/// pan_depth + tilled_depth. Particles sit on a lattice whose spacing gives the target
+/// porosity (never closer than touching), jittered by a seeded RNG, with radii uniform in
+/// [radius_min, radius_max].
+BedInfo generateBed(Simulation& sim, const BedSpec& spec, int tilled, int pan, int wall);
+
+/// Steps until the mean kinetic energy per particle drops below `ke_per_particle` (J) or
+/// `max_time` passes; returns the settling time. (Stated criterion of the issue.)
+double settle(Simulation& sim, double ke_per_particle, double max_time);
+
+struct StrawSpec {
+  double mass_per_area = 0.74962;          ///< kg/m^2 (749.62 g/m^2)
+  std::vector<double> lengths{0.05, 0.10, 0.15};
+  double diameter = 0.008;
+  double sphere_spacing = 0.005;           ///< centre spacing (spec 5 note: 8 mm spheres 5 mm apart)
+  double x0 = 0.0, x1 = 0.4, y0 = 0.0, y1 = 0.25;  ///< region
+  uint64_t seed = 2;
+};
+
+/// Lays straw clumps (random position and yaw, cycling through the lengths) above the
+/// current surface until the mass per area is reached; returns the straw count.
+size_t layStraw(Simulation& sim, const StrawSpec& spec, int straw_species);
+
+/// Highest point of the given species over a regular grid (cell size h from (x0, y0)):
+/// height[iy * nx + ix] = max (z + r) of the particles whose centre lies in the cell; cells
+/// without any are marked invalid.
+struct Heightmap {
+  double x0 = 0, y0 = 0, cell = 0.01;
+  int nx = 0, ny = 0;
+  std::vector<double> height;
+  std::vector<bool> valid;
+};
+Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y0, double y1,
+                           double cell, const std::vector<int>& species);
+
+struct Box {
+  double x0, x1, y0, y1, z0, z1;
+  bool contains(const Vec3& p) const {
+    return p.x() >= x0 && p.x() < x1 && p.y() >= y0 && p.y() < y1 && p.z() >= z0 && p.z() < z1;
+  }
+};
+/// Straw clumps whose centre of mass lies in the box: count and mass.
+std::pair<size_t, double> strawInBox(const Simulation& sim, const Box& box);
+
+/// Equivalent diameters (m) and masses (kg) of the bonded clusters of the given species.
+void clodSizes(const Simulation& sim, const std::vector<int>& species, std::vector<double>& diameters,
+               std::vector<double>& masses);
+
+/// Legacy VTK POLYDATA of the particles (radius, species, velocity), for ParaView.
+void writeVtk(const Simulation& sim, const std::string& path);
+
+}  // namespace dem
+}  // namespace agri_machine_stack

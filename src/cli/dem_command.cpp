@@ -1,0 +1,314 @@
+// `agri dem run SCENARIO.yaml`: a soil bin from the command line: generate and settle the
+// bed, lay straw, drive a rotor through it, write the measurements, VTK frames and a
+// summary, with a progress line. SIGINT writes a checkpoint; --resume continues from one.
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "agri_machine_stack/cli/commands.hpp"
+#include "agri_machine_stack/dem/checkpoint.hpp"
+#include "agri_machine_stack/dem/materials_yaml.hpp"
+#include "agri_machine_stack/dem/soil_bin.hpp"
+#include "agri_machine_stack/quality/seedbed_indices.hpp"
+
+namespace agri_machine_stack {
+namespace cli {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+void onSigint(int) { g_interrupted = true; }
+
+std::string folderOf(const std::string& p) {
+  const auto s = p.find_last_of('/');
+  return s == std::string::npos ? "." : p.substr(0, s);
+}
+
+double num(const YAML::Node& n, const char* key, double def, const std::string& file, const std::string& where) {
+  if (!n || !n[key]) return def;
+  try {
+    return n[key].as<double>();
+  } catch (const YAML::Exception&) {
+    throw dem::DemError(file + ": " + where + "." + key + " must be a number");
+  }
+}
+
+struct Rotor {
+  std::vector<std::shared_ptr<dem::ToolMesh>> blades;
+  double radius = 0.1, omega = 0.0, speed = 0.0, x0 = 0.0, y = 0.0, z_bottom = 0.0, height = 0.23;
+  void place(double t) {
+    const double a0 = omega * t;
+    for (size_t k = 0; k < blades.size(); ++k) {
+      const double a = a0 + 2 * M_PI * k / blades.size();
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.linear() = Eigen::AngleAxisd(a, dem::Vec3::UnitZ()).toRotationMatrix();
+      const dem::Vec3 axis(x0 + speed * t, y, z_bottom + 0.5 * height);
+      pose.translation() = axis;
+      blades[k]->setMotion(pose, dem::Vec3(speed, 0, 0), dem::Vec3(0, 0, omega));
+      blades[k]->setAxis(axis, dem::Vec3::UnitZ());
+    }
+  }
+};
+
+void writeHeightmap(const dem::Heightmap& h, const std::string& path) {
+  std::ofstream f(path);
+  f << "# surface height (m): the highest soil particle top (z + r) whose centre lies in the cell; empty cells blank\n";
+  f << "x_m,y_m,z_m\n";
+  for (int j = 0; j < h.ny; ++j) {
+    for (int i = 0; i < h.nx; ++i) {
+      const size_t c = static_cast<size_t>(j) * h.nx + i;
+      f << h.x0 + (i + 0.5) * h.cell << "," << h.y0 + (j + 0.5) * h.cell << ",";
+      if (h.valid[c]) f << h.height[c];
+      f << "\n";
+    }
+  }
+}
+
+/// Flatness (mm) of transverse lines (along y) of the heightmap between x0 and x1.
+double flatnessMm(const dem::Heightmap& h, double x0, double x1, double y0, double y1, int& lines) {
+  std::vector<std::vector<double>> ls;
+  for (int i = 0; i < h.nx; ++i) {
+    const double x = h.x0 + (i + 0.5) * h.cell;
+    if (x < x0 || x > x1) continue;
+    std::vector<double> l;
+    for (int j = 0; j < h.ny; ++j) {
+      const double y = h.y0 + (j + 0.5) * h.cell;
+      const size_t c = static_cast<size_t>(j) * h.nx + i;
+      if (y >= y0 && y <= y1 && h.valid[c]) l.push_back(h.height[c]);
+    }
+    if (l.size() >= 2) ls.push_back(l);
+  }
+  lines = static_cast<int>(ls.size());
+  return ls.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(ls);
+}
+
+struct RunOptions {
+  std::string scenario, resume;
+};
+
+void runDem(const RunOptions& o) {
+  const std::string& file = o.scenario;
+  YAML::Node sc;
+  try {
+    sc = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw dem::DemError(file + ": " + e.what());
+  }
+  if (!sc["materials"]) throw dem::DemError(file + ": needs \"materials\" (a config/dem/materials_*.yaml)");
+  std::string mpath = sc["materials"].as<std::string>();
+  if (mpath[0] != '/') mpath = folderOf(file) + "/" + mpath;
+  dem::MaterialTable mat = dem::loadMaterials(mpath);
+  const int tilled = mat.index("tilled"), pan = mat.index("pan"), tool = mat.index("tool"), straw = mat.index("straw");
+  dem::SimulationOptions so;
+  so.rayleigh_fraction = num(sc["timestep"], "rayleigh_fraction", 0.2, file, "timestep");
+  so.dt = num(sc["timestep"], "dt", 0.0, file, "timestep");
+  dem::Simulation sim(mat, so);
+
+  dem::BedSpec bed;
+  const YAML::Node b = sc["bed"];
+  bed.length = num(b, "length", bed.length, file, "bed");
+  bed.width = num(b, "width", bed.width, file, "bed");
+  bed.tilled_depth = num(b, "tilled_depth", bed.tilled_depth, file, "bed");
+  bed.pan_depth = num(b, "pan_depth", bed.pan_depth, file, "bed");
+  bed.radius_min = num(b, "radius_min", bed.radius_min, file, "bed");
+  bed.radius_max = num(b, "radius_max", bed.radius_max, file, "bed");
+  bed.tilled_porosity = num(b, "tilled_porosity", bed.tilled_porosity, file, "bed");
+  bed.pan_porosity = num(b, "pan_porosity", bed.pan_porosity, file, "bed");
+  bed.seed = static_cast<uint64_t>(num(sc, "seed", 1, file, "scenario"));
+  const dem::BedInfo info = dem::generateBed(sim, bed, tilled, pan, tool);
+
+  const YAML::Node out = sc["output"];
+  const std::string dir = out && out["dir"] ? out["dir"].as<std::string>() : "results/dem";
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  const double cell = num(out, "heightmap_cell", 0.01, file, "output");
+  const int vtk_frames = static_cast<int>(num(out, "vtk_frames", 4, file, "output"));
+  const double progress_s = num(out, "progress_s", 2.0, file, "output");
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&]() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+
+  const YAML::Node st = sc["settle"];
+  const YAML::Node tl = sc["tool"];
+  const YAML::Node sw = sc["straw"];
+  Rotor rotor;
+  rotor.radius = num(tl, "radius", 0.10, file, "tool");
+  const int nblades = static_cast<int>(num(tl, "blades", 2, file, "tool"));
+  rotor.height = num(tl, "blade_height", 0.23, file, "tool");
+  const double thick = num(tl, "blade_thickness", 0.02, file, "tool");
+  const double bw = num(tl, "blade_width", 0.06, file, "tool");
+  rotor.omega = num(tl, "rpm", 240.0, file, "tool") * M_PI / 30.0;
+  rotor.speed = num(tl, "speed", 1.2, file, "tool");
+  const double depth = num(tl, "depth", 0.15, file, "tool");
+  rotor.x0 = num(tl, "start_x", 0.0, file, "tool");
+  rotor.y = num(tl, "y", 0.5 * bed.width, file, "tool");
+  const double distance = num(sc["run"], "distance", 0.3, file, "run");
+  const double strip = num(sc["run"], "strip_width", 0.25, file, "run");
+  if (nblades < 1 || !(rotor.radius > 0) || !(distance > 0)) throw dem::DemError(file + ": tool blades >= 1, radius and run.distance > 0");
+
+  double settle_time = 0.0;
+  size_t n_straw = 0;
+  double surface = 0.0;
+  sim.initialise();
+  std::cerr << "[dem] " << sim.particles().size() << " particles, dt = " << sim.dt() << " s; settling\n";
+  settle_time = dem::settle(sim, num(st, "ke_per_particle", 1e-8, file, "settle"), num(st, "max_time", 0.4, file, "settle"));
+  if (sw) {
+    dem::StrawSpec ss;
+    ss.mass_per_area = num(sw, "mass_per_area", ss.mass_per_area, file, "straw");
+    if (sw["lengths"]) ss.lengths = sw["lengths"].as<std::vector<double>>();
+    ss.diameter = num(sw, "diameter", ss.diameter, file, "straw");
+    ss.x1 = bed.length;
+    ss.y1 = bed.width;
+    ss.seed = bed.seed + 1;
+    n_straw = dem::layStraw(sim, ss, straw);
+    sim.initialise();
+    settle_time += dem::settle(sim, num(st, "ke_per_particle", 1e-8, file, "settle"), num(st, "straw_time", 0.15, file, "settle"));
+  }
+  for (size_t i = info.first; i < info.first + info.count; ++i) surface = std::max(surface, sim.particles().z[i] + sim.particles().radius[i]);
+  const double mean_surface = [&]() {
+    const auto h = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan});
+    double s = 0; int n = 0;
+    for (size_t c = 0; c < h.height.size(); ++c) if (h.valid[c]) { s += h.height[c]; ++n; }
+    return n ? s / n : surface;
+  }();
+  const auto before = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan});
+  writeHeightmap(before, dir + "/heightmap_before.csv");
+  // Straw boxes along the worked strip (the study's bins 600 mm apart; shorter here).
+  std::vector<dem::Box> boxes;
+  const double bx = num(sc["run"], "box_length", 0.1, file, "run");
+  for (double x = std::max(0.0, rotor.x0 + rotor.radius); x + bx <= std::min(bed.length, rotor.x0 + distance); x += bx) {
+    boxes.push_back({x, x + bx, rotor.y - 0.5 * strip, rotor.y + 0.5 * strip, -1.0, 10.0});
+  }
+  std::vector<double> straw_before;
+  for (const auto& bx_ : boxes) straw_before.push_back(static_cast<double>(dem::strawInBox(sim, bx_).first));
+
+  // The rotor: blades are boxes whose outer edge lies at the tip radius.
+  rotor.z_bottom = mean_surface - depth;
+  for (int k = 0; k < nblades; ++k) {
+    std::vector<dem::Triangle> tris = dem::boxMesh(dem::Vec3(bw, thick, rotor.height));
+    for (auto& t : tris) for (dem::Vec3* v : {&t.a, &t.b, &t.c}) v->x() += rotor.radius - 0.5 * bw;
+    rotor.blades.push_back(std::make_shared<dem::ToolMesh>("blade_" + std::to_string(k), tris, tool));
+    sim.addTool(rotor.blades.back());
+  }
+  const double t_pass0 = sim.time();
+  rotor.place(0.0);
+  sim.initialise();
+  if (!o.resume.empty()) {
+    dem::loadCheckpoint(sim, o.resume);
+    std::cerr << "[dem] resumed from " << o.resume << " at t = " << sim.time() << " s\n";
+  }
+  std::signal(SIGINT, onSigint);
+  const double t_end = t_pass0 + distance / rotor.speed;
+  std::ofstream tcsv(dir + "/tool.csv", o.resume.empty() ? std::ios::trunc : std::ios::app);
+  if (o.resume.empty()) tcsv << "t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n";
+  const long steps_total = static_cast<long>((t_end - sim.time()) / sim.dt());
+  const long frame_every = vtk_frames > 0 ? std::max(1L, steps_total / vtk_frames) : 0;
+  const long sample_every = std::max(1L, static_cast<long>(0.002 / sim.dt()));
+  double last_progress = wall(), torque_sum = 0, power_sum = 0;
+  long samples = 0, frame = 0, pass_steps = 0;
+  const double wall_pass0 = wall();
+  while (sim.time() < t_end) {
+    rotor.place(sim.time() + sim.dt() - t_pass0);
+    sim.step();
+    ++pass_steps;
+    if (pass_steps % sample_every == 0) {
+      dem::Vec3 f = dem::Vec3::Zero();
+      double tq = 0, pw = 0;
+      for (const auto& bl : rotor.blades) {
+        f += bl->force;
+        tq += bl->axisTorque();
+        pw += bl->power();
+      }
+      tcsv << sim.time() - t_pass0 << "," << f.x() << "," << f.y() << "," << f.z() << "," << tq << "," << pw << "\n";
+      torque_sum += tq;
+      power_sum += pw;
+      ++samples;
+    }
+    if (frame_every > 0 && pass_steps % frame_every == 0) {
+      dem::writeVtk(sim, dir + "/frame_" + std::to_string(frame++) + ".vtk");
+    }
+    if (wall() - last_progress > progress_s) {
+      last_progress = wall();
+      const double rate = pass_steps / (wall() - wall_pass0);
+      std::cerr << std::fixed << std::setprecision(3) << "[dem] t = " << sim.time() - t_pass0 << " / "
+                << t_end - t_pass0 << " s, " << std::setprecision(0) << rate << " steps/s, "
+                << rate * sim.particles().size() << " particle-steps/s, ETA "
+                << (t_end - sim.time()) / sim.dt() / rate << " s\n";
+    }
+    if (g_interrupted) {
+      dem::saveCheckpoint(sim, dir + "/interrupted.ckpt");
+      std::cerr << "[dem] interrupted: checkpoint " << dir << "/interrupted.ckpt (resume with --resume)\n";
+      std::exit(130);
+    }
+  }
+  std::signal(SIGINT, SIG_DFL);
+  const auto after = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan});
+  writeHeightmap(after, dir + "/heightmap_after.csv");
+  dem::writeVtk(sim, dir + "/frame_final.vtk");
+  dem::saveCheckpoint(sim, dir + "/final.ckpt");
+  std::ofstream bcsv(dir + "/straw_boxes.csv");
+  bcsv << "box,x0_m,x1_m,straw_before,straw_after,cleaning_rate_percent\n";
+  std::vector<double> straw_after;
+  nlohmann::json jboxes = nlohmann::json::array();
+  for (size_t k = 0; k < boxes.size(); ++k) {
+    straw_after.push_back(static_cast<double>(dem::strawInBox(sim, boxes[k]).first));
+    const double eta = straw_before[k] > 0 ? 100.0 * (1 - straw_after[k] / straw_before[k]) : 0.0;
+    bcsv << k << "," << boxes[k].x0 << "," << boxes[k].x1 << "," << straw_before[k] << "," << straw_after[k] << "," << eta << "\n";
+  }
+  double cleaning = 0.0;
+  bool has_cleaning = false;
+  try {
+    cleaning = quality::strawCleaningRate(straw_before, straw_after);
+    has_cleaning = true;
+  } catch (const quality::QualityError&) {
+  }
+  std::vector<double> d, m;
+  dem::clodSizes(sim, {tilled, pan}, d, m);
+  std::ofstream ccsv(dir + "/clods.csv");
+  ccsv << "diameter_m,mass_kg\n";
+  for (size_t k = 0; k < d.size(); ++k) ccsv << d[k] << "," << m[k] << "\n";
+  int lines = 0;
+  const double flat = flatnessMm(after, std::max(0.0, rotor.x0 + rotor.radius), std::min(bed.length, rotor.x0 + distance), rotor.y - 0.5 * strip,
+                                 rotor.y + 0.5 * strip, lines);
+  nlohmann::json j;
+  j["scenario"] = file;
+  j["n_particles"] = sim.particles().size();
+  j["n_straw"] = n_straw;
+  j["dt"] = sim.dt();
+  j["simulated_s"] = sim.time();
+  j["pass_s"] = sim.time() - t_pass0;
+  j["settle_s"] = settle_time;
+  j["wall_s"] = wall();
+  j["pass_particle_steps_per_s"] = pass_steps * static_cast<double>(sim.particles().size()) / std::max(1e-9, wall() - wall_pass0);
+  j["generated_porosity_tilled"] = info.generated_porosity_tilled;
+  j["generated_porosity_pan"] = info.generated_porosity_pan;
+  j["flatness_mm"] = flat;
+  j["flatness_lines"] = lines;
+  if (has_cleaning) j["straw_cleaning_rate_percent"] = cleaning; else j["straw_cleaning_rate_percent"] = nullptr;
+  j["mean_axis_torque_nm"] = samples ? torque_sum / samples : 0.0;
+  j["mean_power_w"] = samples ? power_sum / samples : 0.0;
+  j["bonds_broken"] = sim.brokenBonds();
+  j["clods"] = d.size();
+  std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
+  std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void addDemCommand(CLI::App& app) {
+  CLI::App* d = app.add_subcommand("dem", "DEM soil-straw-tool simulation");
+  d->require_subcommand(1);
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* r = d->add_subcommand("run", "run a soil-bin scenario (config/dem/*.yaml)");
+  r->add_option("scenario", o->scenario, "scenario YAML")->required()->check(CLI::ExistingFile);
+  r->add_option("--resume", o->resume, "continue from a checkpoint written by an interrupted run")->check(CLI::ExistingFile);
+  r->callback([o]() { runDem(*o); });
+}
+
+}  // namespace cli
+}  // namespace agri_machine_stack
