@@ -246,5 +246,56 @@ class QualityCli(Base):
                         "badtime.csv:3", '"time" holds "soon"')
 
 
+class DemCli(Base):
+    def scenario(self, out):
+        with open(os.path.join(SRC, "test", "data", "dem_tiny.yaml")) as f:
+            text = f.read().replace("../../config/dem/", os.path.join(SRC, "config", "dem") + "/")
+        return self.path(f"tiny_{os.path.basename(out)}.yaml", text.replace("dir: OUT", f"dir: {out}"))
+
+    def test_run_writes_every_output(self):
+        out = os.path.join(self.tmp, "a")
+        j = json.loads(agri("dem", "run", self.scenario(out)).stdout)
+        for k in ("n_particles", "n_straw", "dt", "simulated_s", "wall_s", "flatness_mm", "mean_power_w"):
+            self.assertTrue(math.isfinite(j[k]), k)
+        self.assertGreater(j["n_straw"], 5)
+        for f in ("heightmap_before.csv", "heightmap_after.csv", "tool.csv", "straw_boxes.csv",
+                  "clods.csv", "frame_0.vtk", "frame_final.vtk", "summary.json", "final.ckpt"):
+            self.assertTrue(os.path.getsize(os.path.join(out, f)) > 0, f)
+        with open(os.path.join(out, "tool.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertGreater(len(rows), 50)
+        self.assertTrue(any(abs(float(r["axis_torque_nm"])) > 0 for r in rows))  # the blades met soil
+
+    def test_interrupt_and_resume_equals_an_uninterrupted_run(self):
+        import signal
+        import time
+        full = os.path.join(self.tmp, "full")
+        agri("dem", "run", self.scenario(full))
+        cut = os.path.join(self.tmp, "cut")
+        scen = self.scenario(cut)
+        p = subprocess.Popen([AGRI, "dem", "run", scen], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        while True:
+            line = p.stderr.readline()
+            if not line or "[dem] t =" in line:
+                break
+        time.sleep(0.2)
+        p.send_signal(signal.SIGINT)
+        p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 130)
+        ckpt = os.path.join(cut, "interrupted.ckpt")
+        self.assertTrue(os.path.exists(ckpt))
+        agri("dem", "run", scen, "--resume", ckpt)
+        with open(os.path.join(full, "final.ckpt"), "rb") as a, open(os.path.join(cut, "final.ckpt"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+
+    def test_bad_scenarios(self):
+        bad = self.path("bad.yaml", "seed: 1\n")
+        self.fails_with(["dem", "run", bad], "bad.yaml", "materials")
+        worse = self.path("worse.yaml", "materials: /nonexistent/m.yaml\n")
+        self.fails_with(["dem", "run", worse], "/nonexistent/m.yaml")
+        num = self.path("num.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbed: {{length: wide}}\n")
+        self.fails_with(["dem", "run", num], "bed.length must be a number")
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
