@@ -157,6 +157,19 @@ void runDem(const RunOptions& o) {
   sim.initialise();
   std::cerr << "[dem] " << sim.particles().size() << " particles, dt = " << sim.dt() << " s; settling\n";
   settle_time = dem::settle(sim, num(st, "ke_per_particle", 1e-8, file, "settle"), num(st, "max_time", 0.4, file, "settle"));
+  // Tracer sublayers of the settled tilled layer (PLOW eq 15): 0 = the top third.
+  std::vector<int> tracer(sim.particles().size(), -1);
+  double tilled_top = 0.0, tilled_bottom = 1e9;
+  for (size_t i = info.first; i < info.first + info.count; ++i) {
+    if (sim.particles().species[i] != tilled) continue;
+    tilled_top = std::max(tilled_top, sim.particles().z[i]);
+    tilled_bottom = std::min(tilled_bottom, sim.particles().z[i]);
+  }
+  for (size_t i = info.first; i < info.first + info.count; ++i) {
+    if (sim.particles().species[i] != tilled) continue;
+    const double f = (tilled_top - sim.particles().z[i]) / std::max(1e-9, tilled_top - tilled_bottom);
+    tracer[i] = std::min(2, static_cast<int>(3.0 * f));
+  }
   if (sw) {
     dem::StrawSpec ss;
     ss.mass_per_area = num(sw, "mass_per_area", ss.mass_per_area, file, "straw");
@@ -267,6 +280,20 @@ void runDem(const RunOptions& o) {
     has_cleaning = true;
   } catch (const quality::QualityError&) {
   }
+  // Surface-soil burial (PLOW eq 15) per box: top-layer soil in the bottom third of the
+  // box depth (floor to the settled tilled top) over all top-layer soil in the box.
+  nlohmann::json burial = nlohmann::json::array();
+  for (const auto& bx_ : boxes) {
+    double bottom = 0.0, total = 0.0;
+    for (size_t i = 0; i < tracer.size(); ++i) {
+      if (tracer[i] != 0) continue;
+      const dem::Vec3 p = sim.particles().position(i);
+      if (!bx_.contains(p)) continue;
+      total += sim.particles().mass[i];
+      if (p.z() < tilled_top / 3.0) bottom += sim.particles().mass[i];
+    }
+    burial.push_back(total > 0 ? nlohmann::json(100.0 * bottom / total) : nlohmann::json(nullptr));
+  }
   std::vector<double> d, m;
   dem::clodSizes(sim, {tilled, pan}, d, m);
   std::ofstream ccsv(dir + "/clods.csv");
@@ -294,6 +321,8 @@ void runDem(const RunOptions& o) {
   j["mean_power_w"] = samples ? power_sum / samples : 0.0;
   j["bonds_broken"] = sim.brokenBonds();
   j["clods"] = d.size();
+  j["soil_breakage_rate_percent"] = d.empty() ? 0.0 : quality::soilBreakageRate(d, m);
+  j["surface_soil_burial_rate_percent_per_box"] = burial;
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
   std::cout << j.dump(2) << "\n";
 }
