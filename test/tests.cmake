@@ -7,7 +7,8 @@ set(AMS_UNIT_TESTS
   test_desirability test_categorical_anova test_fitted_model test_sweep_runner test_scenario
   test_operating_point_advisor test_seed_meter test_seed_spacing test_seedbed_indices
   test_row_unit_simulator test_seeding_monitor test_dem_contacts test_dem_checkpoint
-  test_parallel_bond test_clump test_tool_mesh test_soil_bin)
+  test_parallel_bond test_clump test_tool_mesh test_soil_bin
+  test_angle_of_repose)
 foreach(t ${AMS_UNIT_TESTS})
   catkin_add_gtest(${t} test/unit/${t}.cpp)
   target_link_libraries(${t} ams_core GTest::gtest_main)
