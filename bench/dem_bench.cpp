@@ -17,7 +17,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "agri_machine_stack/dem/checkpoint.hpp"
 #include "agri_machine_stack/dem/soil_bin.hpp"
 
 using namespace agri_machine_stack::dem;
@@ -135,15 +134,39 @@ int main(int argc, char** argv) {
   std::cerr << "[bench] " << sim.particles().size() << " particles, dt " << sim.dt() << " s, skin "
             << sim.neighbors().skin() << " m; settling " << settle_time << " s\n";
   settle(sim, 0.0, settle_time);
-  const std::string ckpt = dir + "/settled.ckpt";
-  saveCheckpoint(sim, ckpt);
-  writeData(sim, dir + "/bed.data");
   double top = 0.0;
   for (size_t i = 0; i < sim.particles().size(); ++i) top = std::max(top, sim.particles().z[i]);
+  // Carve the plate's start position out of the bed (both codes start clear of it, without
+  // contact history), then keep the bed at rest.
+  const double axis_z = top - 0.15 + 0.115;
+  Particles bed;
+  {
+    const Particles& p = sim.particles();
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Vec3 c = p.position(i) - Vec3(0.12 + 0.1, 0.125, axis_z);
+      const double r = p.radius[i] + 0.001;
+      if (std::abs(c.x()) < 0.05 + r && std::abs(c.y()) < 0.01 + r && std::abs(c.z()) < 0.115 + r) continue;
+      const size_t k = bed.add(p.position(i), p.radius[i], 1280.0, soil);
+      (void)k;
+    }
+  }
+  {
+    Simulation rest(m, o);
+    for (int w = 0; w < 5; ++w) rest.addWall(sim.walls()[w]);
+    rest.particles() = bed;
+    rest.initialise();
+    settle(rest, 0.0, 0.01);
+    bed = rest.particles();
+    for (size_t i = 0; i < bed.size(); ++i) {
+      bed.setVelocity(i, Vec3::Zero());
+      bed.setSpin(i, Vec3::Zero());
+    }
+    rest.particles() = bed;
+    writeData(rest, dir + "/bed.data");
+  }
   // Plate: 20 (x) x 230 (radial) x 100 (z) mm? The issue: a vertical 20 x 230 x 100 mm plate on
   // a 0.1 m radius: 20 mm thick, 230 mm tall, 100 mm wide, centred 0.1 m from the axis.
   std::vector<Triangle> plate = boxMesh(Vec3(0.1, 0.02, 0.23));
-  const double axis_z = top - 0.15 + 0.115;
   for (auto& t : plate) for (Vec3* v : {&t.a, &t.b, &t.c}) *v += Vec3(0.12 + 0.1, 0.125, axis_z);
   writeStl(plate, dir + "/plate.stl");
   std::vector<Case> cases;
@@ -157,7 +180,8 @@ int main(int argc, char** argv) {
       mesh = std::make_shared<ToolMesh>("plate", local, soil);
       s.addTool(mesh);
     }
-    loadCheckpoint(s, ckpt);
+    s.particles() = bed;
+    s.initialise();
     const double w = 240 * M_PI / 30;
     auto place = [&](double t) {
       if (!mesh) return;
