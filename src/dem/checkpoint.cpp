@@ -82,7 +82,8 @@ void saveCheckpoint(const Simulation& sim, const std::string& path) {
     for (int k = 0; k < 3; ++k) w.put(wall.point[k]);
     for (int k = 0; k < 3; ++k) w.put(wall.velocity[k]);
   }
-  std::vector<std::pair<uint64_t, Vec3>> hist(sim.history().begin(), sim.history().end());
+  const Simulation::History h = sim.history();
+  std::vector<std::pair<uint64_t, Vec3>> hist(h.begin(), h.end());
   std::sort(hist.begin(), hist.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   w.put<uint64_t>(hist.size());
   for (const auto& h : hist) {

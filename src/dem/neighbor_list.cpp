@@ -31,7 +31,10 @@ void NeighborList::build(const Particles& p) {
   x0_ = p.x;
   y0_ = p.y;
   z0_ = p.z;
-  pairs_.clear();
+  std::vector<std::pair<uint32_t, uint32_t>> old_pairs;
+  std::vector<Vec3> old_shear;
+  old_pairs.swap(pairs_);
+  old_shear.swap(shear_);
   if (n < 2) return;
   const double rmax = *std::max_element(p.radius.begin(), p.radius.end());
   const double cell = 2.0 * rmax + skin_;
@@ -84,6 +87,19 @@ void NeighborList::build(const Particles& p) {
     }
   }
   std::sort(pairs_.begin(), pairs_.end());  // deterministic order, whatever the cells
+  // Carry the contact history over to the pairs that remain (both lists are sorted).
+  shear_.assign(pairs_.size(), Vec3::Zero());
+  size_t a = 0;
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    while (a < old_pairs.size() && old_pairs[a] < pairs_[k]) ++a;
+    if (a < old_pairs.size() && old_pairs[a] == pairs_[k]) shear_[k] = old_shear[a];
+  }
+}
+
+long NeighborList::find(uint32_t i, uint32_t j) const {
+  const auto key = std::make_pair(i, j);
+  auto it = std::lower_bound(pairs_.begin(), pairs_.end(), key);
+  return it != pairs_.end() && *it == key ? static_cast<long>(it - pairs_.begin()) : -1;
 }
 
 }  // namespace dem

@@ -58,7 +58,7 @@ size_t Simulation::addTool(std::shared_ptr<ToolMesh> tool) {
   return tools_.size() - 1;
 }
 
-void Simulation::toolForces(History& next, StepStats& s) {
+void Simulation::toolForces(StepStats& s) {
   for (size_t k = 0; k < tools_.size(); ++k) {
     ToolMesh& tool = *tools_[k];
     tool.force.setZero();
@@ -71,7 +71,11 @@ void Simulation::toolForces(History& next, StepStats& s) {
       if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
       Vec3 n, point;
       double overlap = 0.0;
-      if (!tool.contact(c, r, n, overlap, point)) continue;
+      Vec3& xi = tool_shear_[i * tools_.size() + k];
+      if (!tool.contact(c, r, n, overlap, point)) {
+        xi.setZero();  // the contact ended: its history goes
+        continue;
+      }
       ContactInput in;
       in.normal = n;
       in.overlap = overlap;
@@ -80,11 +84,7 @@ void Simulation::toolForces(History& next, StepStats& s) {
       const Vec3 w = p_.spin(i);
       in.v_rel = p_.velocity(i) + w.cross(-r * n) - tool.velocityAt(point);
       const PairParameters& pp = mat_.pair(p_.species[i], tool.species());
-      const uint64_t key = pairKey(static_cast<uint32_t>(i), 0xC0000000u + static_cast<uint32_t>(k));
-      auto it = history_.find(key);
-      Vec3 xi = it == history_.end() ? Vec3::Zero() : it->second;
       const ContactForce f = hertzMindlin(pp, in, dt_, xi);
-      next[key] = xi;
       p_.addForce(i, f.force);
       p_.addTorque(i, (-r * n).cross(f.tangential));
       p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, r, w));
@@ -170,6 +170,8 @@ void Simulation::initialise() {
   dt_ = opt_.dt > 0 ? opt_.dt : opt_.rayleigh_fraction * tr;
   nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin);
   nl_->build(p_);
+  wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
+  tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
   StepStats s;
   computeForces(s);  // forces at t = 0 for the first half kick
 }
@@ -177,7 +179,6 @@ void Simulation::initialise() {
 void Simulation::restore(Particles p, History h, double t, long step, double dt) {
   if (p.size() == 0) throw DemError("restore: no particles");
   p_ = std::move(p);
-  history_ = std::move(h);
   t_ = t;
   step_ = step;
   dt_ = dt;
@@ -185,6 +186,45 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt)
   for (double r : p_.radius) rmin = std::min(rmin, r);
   nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin);
   nl_->build(p_);
+  sizeHistory();
+  const size_t nw = walls_.size(), nt = tools_.size();
+  for (const auto& kv : h) {
+    const uint32_t i = static_cast<uint32_t>(kv.first >> 32), j = static_cast<uint32_t>(kv.first & 0xffffffffu);
+    if (j >= 0xC0000000u) {
+      if (i < p_.size() && j - 0xC0000000u < nt) tool_shear_[i * nt + (j - 0xC0000000u)] = kv.second;
+    } else if (j >= 0x80000000u) {
+      if (i < p_.size() && j - 0x80000000u < nw) wall_shear_[i * nw + (j - 0x80000000u)] = kv.second;
+    } else {
+      const long k = nl_->find(i, j);
+      if (k < 0) throw DemError("restore: a contact in the history is not a neighbour pair");
+      nl_->shear(static_cast<size_t>(k)) = kv.second;
+    }
+  }
+}
+
+void Simulation::sizeHistory() {
+  wall_shear_.resize(p_.size() * walls_.size(), Vec3::Zero());
+  tool_shear_.resize(p_.size() * tools_.size(), Vec3::Zero());
+}
+
+Simulation::History Simulation::history() const {
+  History h;
+  const auto& pairs = nl_->pairs();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (!nl_->shears()[k].isZero(0.0)) h[pairKey(pairs[k].first, pairs[k].second)] = nl_->shears()[k];
+  }
+  const size_t nw = walls_.size(), nt = tools_.size();
+  for (size_t i = 0; i < p_.size(); ++i) {
+    for (size_t w = 0; w < nw; ++w) {
+      const Vec3& v = wall_shear_[i * nw + w];
+      if (!v.isZero(0.0)) h[pairKey(static_cast<uint32_t>(i), 0x80000000u + static_cast<uint32_t>(w))] = v;
+    }
+    for (size_t t = 0; t < nt; ++t) {
+      const Vec3& v = tool_shear_[i * nt + t];
+      if (!v.isZero(0.0)) h[pairKey(static_cast<uint32_t>(i), 0xC0000000u + static_cast<uint32_t>(t))] = v;
+    }
+  }
+  return h;
 }
 
 void Simulation::halfKick() {
@@ -218,13 +258,20 @@ void Simulation::drift() {
   }
 }
 
-void Simulation::pairForce(uint32_t i, uint32_t j, History& next, StepStats& s) {
+void Simulation::pairForce(size_t k, StepStats& s) {
+  const uint32_t i = nl_->pairs()[k].first, j = nl_->pairs()[k].second;
   if (i < clump_of_.size() && clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]) return;  // same body
-  const Vec3 d = p_.position(i) - p_.position(j);
-  const double dist = d.norm();
+  const double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j], dz = p_.z[i] - p_.z[j];
   const double ri = p_.radius[i], rj = p_.radius[j];
+  const double d2 = dx * dx + dy * dy + dz * dz;
+  Vec3& xi = nl_->shear(k);
+  if (d2 >= (ri + rj) * (ri + rj) || d2 <= 0.0) {
+    xi.setZero();  // not touching: no history
+    return;
+  }
+  const Vec3 d(dx, dy, dz);
+  const double dist = std::sqrt(d2);
   const double overlap = ri + rj - dist;
-  if (overlap <= 0.0 || dist <= 0.0) return;
   ContactInput c;
   c.normal = d / dist;
   c.overlap = overlap;
@@ -233,11 +280,7 @@ void Simulation::pairForce(uint32_t i, uint32_t j, History& next, StepStats& s) 
   const Vec3 wi = p_.spin(i), wj = p_.spin(j);
   c.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * c.normal) - wj.cross(rj * c.normal);
   const PairParameters& pp = mat_.pair(p_.species[i], p_.species[j]);
-  const uint64_t key = pairKey(i, j);
-  auto it = history_.find(key);
-  Vec3 xi = it == history_.end() ? Vec3::Zero() : it->second;
   const ContactForce f = hertzMindlin(pp, c, dt_, xi);
-  next[key] = xi;
   p_.addForce(i, f.force);
   p_.addForce(j, -f.force);
   p_.addTorque(i, (-ri * c.normal).cross(f.tangential));
@@ -247,12 +290,16 @@ void Simulation::pairForce(uint32_t i, uint32_t j, History& next, StepStats& s) 
   ++s.contacts;
 }
 
-void Simulation::wallForce(uint32_t i, size_t w, History& next, StepStats& s) {
+void Simulation::wallForce(uint32_t i, size_t w, StepStats& s) {
   const PlaneWall& wall = walls_[w];
   const double r = p_.radius[i];
   const double dist = (p_.position(i) - wall.point).dot(wall.normal);
   const double overlap = r - dist;
-  if (overlap <= 0.0) return;
+  Vec3& xi = wall_shear_[i * walls_.size() + w];
+  if (overlap <= 0.0) {
+    xi.setZero();
+    return;
+  }
   ContactInput c;
   c.normal = wall.normal;
   c.overlap = overlap;
@@ -261,11 +308,7 @@ void Simulation::wallForce(uint32_t i, size_t w, History& next, StepStats& s) {
   const Vec3 wi = p_.spin(i);
   c.v_rel = p_.velocity(i) - wall.velocity + wi.cross(-r * c.normal);
   const PairParameters& pp = mat_.pair(p_.species[i], wall.species);
-  const uint64_t key = pairKey(i, 0x80000000u + static_cast<uint32_t>(w));
-  auto it = history_.find(key);
-  Vec3 xi = it == history_.end() ? Vec3::Zero() : it->second;
   const ContactForce f = hertzMindlin(pp, c, dt_, xi);
-  next[key] = xi;
   p_.addForce(i, f.force);
   p_.addTorque(i, (-r * c.normal).cross(f.tangential));
   p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, r, wi));
@@ -280,15 +323,14 @@ void Simulation::computeForces(StepStats& s) {
     p_.fz[i] = p_.mass[i] * opt_.gravity.z();
     p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
   }
-  History next;
-  next.reserve(history_.size() + 16);
-  for (const auto& pr : nl_->pairs()) pairForce(pr.first, pr.second, next, s);
+  sizeHistory();
+  const size_t npairs = nl_->pairs().size();
+  for (size_t k = 0; k < npairs; ++k) pairForce(k, s);
   for (auto& b : bonds_) bondForce(b);
   for (size_t i = 0; i < n; ++i) {
-    for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, next, s);
+    for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, s);
   }
-  toolForces(next, s);
-  history_.swap(next);  // contacts that ended forget their history
+  toolForces(s);
   // Clumps gather their members' forces and torques (members carry no own gravity).
   for (auto& c : clumps_) {
     c.force = c.mass * opt_.gravity;

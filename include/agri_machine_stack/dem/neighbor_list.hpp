@@ -23,12 +23,19 @@ class NeighborList {
   double maxDisplacement(const Particles& p) const;
 
   const std::vector<std::pair<uint32_t, uint32_t>>& pairs() const { return pairs_; }
+  /// Tangential contact history of pair k (carried over to the same pair at a rebuild, so the
+  /// history lives in a flat array beside the pairs instead of a hash map).
+  Vec3& shear(size_t k) { return shear_[k]; }
+  const std::vector<Vec3>& shears() const { return shear_; }
+  /// Index of pair (i, j), i < j, or -1.
+  long find(uint32_t i, uint32_t j) const;
   double skin() const { return skin_; }
   long builds() const { return builds_; }
 
  private:
   double skin_;
   std::vector<std::pair<uint32_t, uint32_t>> pairs_;
+  std::vector<Vec3> shear_;
   std::vector<double> x0_, y0_, z0_;
   std::vector<uint32_t> cell_start_, cell_items_;
   long builds_ = 0;

@@ -99,10 +99,10 @@ class Simulation {
   double totalEnergy() const;
   double kineticEnergy() const;
 
-  /// Contact history (tangential displacement) keyed by pair; walls use key (i, 2^31 + w).
+  /// Contact history (tangential displacement) keyed by pair, as checkpoints store it; walls
+  /// use key (i, 2^31 + w), tools (i, 3 * 2^30 + t). Built from the flat arrays on demand.
   using History = std::unordered_map<uint64_t, Vec3>;
-  const History& history() const { return history_; }
-  History& history() { return history_; }
+  History history() const;
   /// Continues from a saved state (forces included, so the next half kick is the one the
   /// interrupted run would have made); builds the neighbour list from the positions.
   void restore(Particles p, History h, double t, long step, double dt);
@@ -112,10 +112,11 @@ class Simulation {
   void halfKick();
   void drift();
   void computeForces(StepStats& s);
-  void pairForce(uint32_t i, uint32_t j, History& next, StepStats& s);
-  void wallForce(uint32_t i, size_t w, History& next, StepStats& s);
+  void pairForce(size_t k, StepStats& s);
+  void wallForce(uint32_t i, size_t w, StepStats& s);
   void bondForce(Bond& b);
-  void toolForces(History& next, StepStats& s);
+  void toolForces(StepStats& s);
+  void sizeHistory();
   void checkBlowUp() const;
 
   MaterialTable mat_;
@@ -127,7 +128,8 @@ class Simulation {
   std::vector<std::shared_ptr<ToolMesh>> tools_;
   std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
   std::unique_ptr<NeighborList> nl_;
-  History history_;
+  std::vector<Vec3> wall_shear_;  ///< [particle * walls + wall]
+  std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
   double dt_ = 0.0, t_ = 0.0;
   long step_ = 0;
 };
