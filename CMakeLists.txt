@@ -22,6 +22,7 @@ find_package(yaml-cpp REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(OpenMP REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg
@@ -74,7 +75,8 @@ add_library(ams_core
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
-                      nlohmann_json::nlohmann_json yaml-cpp nlopt PkgConfig::BULLET)
+                      nlohmann_json::nlohmann_json yaml-cpp nlopt PkgConfig::BULLET
+                      OpenMP::OpenMP_CXX)
 
 # ---- ROS wrappers -------------------------------------------------------------------------
 add_library(ams_ros

@@ -16,6 +16,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <omp.h>
 
 #include "agri_machine_stack/dem/soil_bin.hpp"
 
@@ -171,17 +172,12 @@ int main(int argc, char** argv) {
   writeStl(plate, dir + "/plate.stl");
   std::vector<Case> cases;
   for (int tool = 0; tool <= 1; ++tool) {
-    Simulation s(m, o);
-    for (int w = 0; w < 5; ++w) s.addWall(sim.walls()[w]);
     std::shared_ptr<ToolMesh> mesh;
     if (tool) {
       std::vector<Triangle> local = boxMesh(Vec3(0.1, 0.02, 0.23));
       for (auto& t : local) for (Vec3* v : {&t.a, &t.b, &t.c}) v->x() += 0.1;
       mesh = std::make_shared<ToolMesh>("plate", local, soil);
-      s.addTool(mesh);
     }
-    s.particles() = bed;
-    s.initialise();
     const double w = 240 * M_PI / 30;
     auto place = [&](double t) {
       if (!mesh) return;
@@ -190,19 +186,26 @@ int main(int argc, char** argv) {
       pose.translation() = Vec3(0.12 + 1.2 * t, 0.125, axis_z);
       mesh->setMotion(pose, Vec3(1.2, 0, 0), Vec3(0, 0, w));
     };
-    const double t0 = s.time();
-    const auto a = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) {
-      place(s.time() + s.dt() - t0);
-      s.step();
-    }
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-    const double ours = s.particles().size() * static_cast<double>(steps) / sec;
     std::ofstream(dir + "/in.bench") << liggghtsInput(youngs, sim.dt(), sim.neighbors().skin(), steps, tool, axis_z);
-    for (int ranks : {1, 2}) {
-      const double theirs = liggghtsRate(dir, ranks, s.particles().size(), steps);
-      // Our engine runs on one thread: the 2-thread row repeats its one-thread rate.
-      cases.push_back({tool ? "tool" : "settled", ranks, s.particles().size(), sim.dt(), steps, ours, theirs});
+    for (int threads : {1, 2}) {
+      // The same start for each thread count: a fresh copy of the bed.
+      Simulation r(m, o);
+      for (int w = 0; w < 5; ++w) r.addWall(sim.walls()[w]);
+      if (mesh) r.addTool(mesh);
+      r.particles() = bed;
+      omp_set_num_threads(threads);
+      place(0.0);
+      r.initialise();
+      const double t0 = r.time();
+      const auto a = std::chrono::steady_clock::now();
+      for (long k = 0; k < steps; ++k) {
+        place(r.time() + r.dt() - t0);
+        r.step();
+      }
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+      const double ours = r.particles().size() * static_cast<double>(steps) / sec;
+      const double theirs = liggghtsRate(dir, threads, r.particles().size(), steps);
+      cases.push_back({tool ? "tool" : "settled", threads, r.particles().size(), sim.dt(), steps, ours, theirs});
     }
   }
   nlohmann::json out = nlohmann::json::array();

@@ -11,7 +11,7 @@ set(AMS_UNIT_TESTS
   test_angle_of_repose)
 foreach(t ${AMS_UNIT_TESTS})
   catkin_add_gtest(${t} test/unit/${t}.cpp)
-  target_link_libraries(${t} ams_core GTest::gtest_main)
+  target_link_libraries(${t} ams_core GTest::gtest_main OpenMP::OpenMP_CXX)
   target_compile_definitions(${t} PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 

@@ -35,6 +35,8 @@ void NeighborList::build(const Particles& p) {
   std::vector<Vec3> old_shear;
   old_pairs.swap(pairs_);
   old_shear.swap(shear_);
+  pair_start_.assign(n + 1, 0);
+  pair_of_.clear();
   if (n < 2) return;
   const double rmax = *std::max_element(p.radius.begin(), p.radius.end());
   const double cell = 2.0 * rmax + skin_;
@@ -87,6 +89,20 @@ void NeighborList::build(const Particles& p) {
     }
   }
   std::sort(pairs_.begin(), pairs_.end());  // deterministic order, whatever the cells
+  // Per-particle pair lists in ascending pair order (the order forces are summed in).
+  for (const auto& pr : pairs_) {
+    ++pair_start_[pr.first + 1];
+    ++pair_start_[pr.second + 1];
+  }
+  for (size_t i = 0; i < n; ++i) pair_start_[i + 1] += pair_start_[i];
+  pair_of_.assign(2 * pairs_.size(), 0);
+  {
+    std::vector<uint32_t> fill(pair_start_.begin(), pair_start_.end() - 1);
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      pair_of_[fill[pairs_[k].first]++] = static_cast<uint32_t>(k);
+      pair_of_[fill[pairs_[k].second]++] = static_cast<uint32_t>(k);
+    }
+  }
   // Carry the contact history over to the pairs that remain (both lists are sorted).
   shear_.assign(pairs_.size(), Vec3::Zero());
   size_t a = 0;

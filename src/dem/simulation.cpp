@@ -1,5 +1,7 @@
 #include "agri_machine_stack/dem/simulation.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -232,7 +234,9 @@ void Simulation::halfKick() {
   const size_t n = p_.size();
   clump_of_.resize(n, -1);
   for (auto& c : clumps_) c.halfKick(dt_);
-  for (size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+  for (long ii = 0; ii < static_cast<long>(n); ++ii) {
+    const size_t i = static_cast<size_t>(ii);
     if (clump_of_[i] >= 0) continue;
     const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
     p_.vx[i] += a * p_.fx[i];
@@ -250,7 +254,9 @@ void Simulation::drift() {
     c.drift(dt_);
     c.placeMembers(p_);
   }
-  for (size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+  for (long ii = 0; ii < static_cast<long>(n); ++ii) {
+    const size_t i = static_cast<size_t>(ii);
     if (clump_of_[i] >= 0) continue;
     p_.x[i] += dt_ * p_.vx[i];
     p_.y[i] += dt_ * p_.vy[i];
@@ -258,16 +264,17 @@ void Simulation::drift() {
   }
 }
 
-void Simulation::pairForce(size_t k, StepStats& s) {
+int Simulation::pairForce(size_t k, double* out) {
+  for (int q = 0; q < 9; ++q) out[q] = 0.0;
   const uint32_t i = nl_->pairs()[k].first, j = nl_->pairs()[k].second;
-  if (i < clump_of_.size() && clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]) return;  // same body
+  if (i < clump_of_.size() && clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]) return 0;  // same body
   const double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j], dz = p_.z[i] - p_.z[j];
   const double ri = p_.radius[i], rj = p_.radius[j];
   const double d2 = dx * dx + dy * dy + dz * dz;
   Vec3& xi = nl_->shear(k);
   if (d2 >= (ri + rj) * (ri + rj) || d2 <= 0.0) {
     xi.setZero();  // not touching: no history
-    return;
+    return 0;
   }
   const Vec3 d(dx, dy, dz);
   const double dist = std::sqrt(d2);
@@ -281,13 +288,14 @@ void Simulation::pairForce(size_t k, StepStats& s) {
   c.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * c.normal) - wj.cross(rj * c.normal);
   const PairParameters& pp = mat_.pair(p_.species[i], p_.species[j]);
   const ContactForce f = hertzMindlin(pp, c, dt_, xi);
-  p_.addForce(i, f.force);
-  p_.addForce(j, -f.force);
-  p_.addTorque(i, (-ri * c.normal).cross(f.tangential));
-  p_.addTorque(j, (rj * c.normal).cross(-f.tangential));
-  p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, ri, wi));
-  p_.addTorque(j, ConstantTorqueRolling::torque(pp, f.normal_magnitude, rj, wj));
-  ++s.contacts;
+  const Vec3 ti = (-ri * c.normal).cross(f.tangential) + ConstantTorqueRolling::torque(pp, f.normal_magnitude, ri, wi);
+  const Vec3 tj = (rj * c.normal).cross(-f.tangential) + ConstantTorqueRolling::torque(pp, f.normal_magnitude, rj, wj);
+  for (int q = 0; q < 3; ++q) {
+    out[q] = f.force[q];
+    out[3 + q] = ti[q];
+    out[6 + q] = tj[q];
+  }
+  return 1;
 }
 
 void Simulation::wallForce(uint32_t i, size_t w, StepStats& s) {
@@ -324,12 +332,44 @@ void Simulation::computeForces(StepStats& s) {
     p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
   }
   sizeHistory();
-  const size_t npairs = nl_->pairs().size();
-  for (size_t k = 0; k < npairs; ++k) pairForce(k, s);
-  for (auto& b : bonds_) bondForce(b);
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, s);
+  // Pairs in parallel, each into its own slot; each particle then sums its pairs in
+  // ascending pair order (a pair that does not touch adds exact zeros), so the result does
+  // not depend on the thread count or on when the neighbour list was last rebuilt.
+  const long npairs = static_cast<long>(nl_->pairs().size());
+  pair_out_.resize(static_cast<size_t>(npairs) * 9);
+  long contacts = 0;
+#pragma omp parallel for schedule(static) reduction(+ : contacts)
+  for (long k = 0; k < npairs; ++k) contacts += pairForce(static_cast<size_t>(k), pair_out_.data() + 9 * k);
+  s.contacts += contacts;
+  const auto& start = nl_->pairStart();
+  const auto& of = nl_->pairOf();
+  const auto& pairs = nl_->pairs();
+#pragma omp parallel for schedule(static)
+  for (long ii = 0; ii < static_cast<long>(n); ++ii) {
+    const uint32_t i = static_cast<uint32_t>(ii);
+    for (uint32_t a = start[i]; a < start[i + 1]; ++a) {
+      const uint32_t k = of[a];
+      const double* o = pair_out_.data() + 9 * static_cast<size_t>(k);
+      const bool first = pairs[k].first == i;
+      const double sign = first ? 1.0 : -1.0;
+      const double* t = first ? o + 3 : o + 6;
+      p_.fx[i] += sign * o[0];
+      p_.fy[i] += sign * o[1];
+      p_.fz[i] += sign * o[2];
+      p_.tx[i] += t[0];
+      p_.ty[i] += t[1];
+      p_.tz[i] += t[2];
+    }
   }
+  for (auto& b : bonds_) bondForce(b);
+  long wall_contacts = 0;
+#pragma omp parallel for schedule(static) reduction(+ : wall_contacts)
+  for (long i = 0; i < static_cast<long>(n); ++i) {
+    StepStats local;
+    for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, local);
+    wall_contacts += local.contacts;
+  }
+  s.contacts += wall_contacts;
   toolForces(s);
   // Clumps gather their members' forces and torques (members carry no own gravity).
   for (auto& c : clumps_) {

@@ -71,3 +71,21 @@ TEST(DemCheckpoint, CorruptAndForeignFilesAreRefused) {
   EXPECT_THROW(loadCheckpoint(*b, ::testing::TempDir() + "/x.ckpt"), DemError);
   EXPECT_THROW(loadCheckpoint(*b, "/nonexistent.ckpt"), DemError);
 }
+
+#include <omp.h>
+
+TEST(DemCheckpoint, ResultsDoNotDependOnTheThreadCount) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    auto s = pile();
+    s->initialise();
+    s->run(1500);
+    return s;
+  };
+  auto a = run(1), b = run(2);
+  omp_set_num_threads(2);
+  for (size_t i = 0; i < a->particles().size(); ++i) {
+    EXPECT_EQ(a->particles().x[i], b->particles().x[i]) << i;
+    EXPECT_EQ(a->particles().wz[i], b->particles().wz[i]) << i;
+  }
+}

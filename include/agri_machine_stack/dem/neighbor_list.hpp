@@ -27,6 +27,10 @@ class NeighborList {
   /// history lives in a flat array beside the pairs instead of a hash map).
   Vec3& shear(size_t k) { return shear_[k]; }
   const std::vector<Vec3>& shears() const { return shear_; }
+  /// Pairs of particle i (indices into pairs(), ascending): pairOf()[pairStart()[i] ..
+  /// pairStart()[i + 1]).
+  const std::vector<uint32_t>& pairStart() const { return pair_start_; }
+  const std::vector<uint32_t>& pairOf() const { return pair_of_; }
   /// Index of pair (i, j), i < j, or -1.
   long find(uint32_t i, uint32_t j) const;
   double skin() const { return skin_; }
@@ -36,6 +40,7 @@ class NeighborList {
   double skin_;
   std::vector<std::pair<uint32_t, uint32_t>> pairs_;
   std::vector<Vec3> shear_;
+  std::vector<uint32_t> pair_start_, pair_of_;
   std::vector<double> x0_, y0_, z0_;
   std::vector<uint32_t> cell_start_, cell_items_;
   long builds_ = 0;

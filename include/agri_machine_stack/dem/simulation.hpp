@@ -112,7 +112,9 @@ class Simulation {
   void halfKick();
   void drift();
   void computeForces(StepStats& s);
-  void pairForce(size_t k, StepStats& s);
+  /// Writes pair k's force on i and torques on i and j into out (9 doubles; zeros when the
+  /// pair does not touch); returns 1 when it touches.
+  int pairForce(size_t k, double* out);
   void wallForce(uint32_t i, size_t w, StepStats& s);
   void bondForce(Bond& b);
   void toolForces(StepStats& s);
@@ -128,6 +130,7 @@ class Simulation {
   std::vector<std::shared_ptr<ToolMesh>> tools_;
   std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
   std::unique_ptr<NeighborList> nl_;
+  std::vector<double> pair_out_;  ///< 9 doubles per neighbour pair, this step
   std::vector<Vec3> wall_shear_;  ///< [particle * walls + wall]
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
   double dt_ = 0.0, t_ = 0.0;
