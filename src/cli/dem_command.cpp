@@ -93,7 +93,7 @@ struct RunOptions {
   std::string scenario, resume;
 };
 
-void runDem(const RunOptions& o) {
+nlohmann::json runDem(const RunOptions& o, bool print) {
   const std::string& file = o.scenario;
   YAML::Node sc;
   try {
@@ -324,7 +324,8 @@ void runDem(const RunOptions& o) {
   j["soil_breakage_rate_percent"] = d.empty() ? 0.0 : quality::soilBreakageRate(d, m);
   j["surface_soil_burial_rate_percent_per_box"] = burial;
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
-  std::cout << j.dump(2) << "\n";
+  if (print) std::cout << j.dump(2) << "\n";
+  return j;
 }
 
 }  // namespace
@@ -336,7 +337,13 @@ void addDemCommand(CLI::App& app) {
   CLI::App* r = d->add_subcommand("run", "run a soil-bin scenario (config/dem/*.yaml)");
   r->add_option("scenario", o->scenario, "scenario YAML")->required()->check(CLI::ExistingFile);
   r->add_option("--resume", o->resume, "continue from a checkpoint written by an interrupted run")->check(CLI::ExistingFile);
-  r->callback([o]() { runDem(*o); });
+  r->callback([o]() { runDem(*o, true); });
+}
+
+nlohmann::json runDemScenario(const std::string& scenario) {
+  RunOptions o;
+  o.scenario = scenario;
+  return runDem(o, false);
 }
 
 }  // namespace cli

@@ -64,11 +64,22 @@ void runScenarioCli(const ScenarioCli& o) {
     }
   }
   const auto params = doe::applyPoint(s, point);
+  std::map<std::string, double> responses;
   if (s.type == "dem") {
-    throw doe::DoeError(o.scenario + ": type dem needs the DEM engine, which is not part of this "
-                        "build yet; use type response_surface");
+    // The point's own folder holds its DEM scenario and outputs.
+    const std::string dir = o.out.empty() ? "dem_point" : o.out.substr(0, o.out.find_last_of('/') + 1) + "dem";
+    const std::string yaml = dir + ".yaml";
+    doe::writeDemPoint(s, params, dir, yaml);
+    const nlohmann::json summary = runDemScenario(yaml);
+    for (const auto& kv : s.models) {
+      if (!summary.contains(kv.second) || !summary[kv.second].is_number()) {
+        throw doe::DoeError("the DEM summary has no number \"" + kv.second + "\" for response " + kv.first);
+      }
+      responses[kv.first] = summary[kv.second].get<double>();
+    }
+  } else {
+    responses = doe::runResponseSurface(s, params, index);
   }
-  const auto responses = doe::runResponseSurface(s, params, index);
   nlohmann::json j{{"status", "ok"}, {"parameters", params}, {"responses", responses}};
   if (o.out.empty()) {
     std::cout << j.dump(2) << "\n";

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -35,14 +36,21 @@ Scenario loadScenario(const std::string& path) {
     for (const auto& kv : n["map"]) s.map[kv.first.as<std::string>()] = kv.second.as<std::string>();
     for (const auto& kv : n["responses"]) {
       std::string m = kv.second.as<std::string>();
-      if (!m.empty() && m[0] != '/') m = folderOf(path) + "/" + m;
+      if (s.type == "response_surface" && !m.empty() && m[0] != '/') m = folderOf(path) + "/" + m;
       s.models[kv.first.as<std::string>()] = m;
     }
     for (const auto& kv : n["noise_sd"]) s.noise_sd[kv.first.as<std::string>()] = kv.second.as<double>();
     if (n["seed"]) s.seed = n["seed"].as<long>();
+    if (n["dem_scenario"]) {
+      s.dem_scenario = n["dem_scenario"].as<std::string>();
+      if (!s.dem_scenario.empty() && s.dem_scenario[0] != '/') s.dem_scenario = folderOf(path) + "/" + s.dem_scenario;
+    }
     if (n["delay_s"]) s.delay_s = n["delay_s"].as<double>();
   } catch (const YAML::Exception& e) {
     throw DoeError(path + ": " + e.what());
+  }
+  if (s.type == "dem" && (s.dem_scenario.empty() || s.models.empty())) {
+    throw DoeError(path + ": a dem scenario needs \"dem_scenario\" and \"responses\" (response: summary key)");
   }
   if (s.type == "response_surface" && s.models.empty()) {
     throw DoeError(path + ": a response_surface scenario needs \"responses\" (response: model.yaml)");
@@ -66,6 +74,33 @@ std::map<std::string, double> applyPoint(const Scenario& s,
     p[name] = kv.second;
   }
   return p;
+}
+
+void writeDemPoint(const Scenario& s, const std::map<std::string, double>& params,
+                   const std::string& out_dir, const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(s.dem_scenario);
+  } catch (const YAML::Exception& e) {
+    throw DoeError(s.dem_scenario + ": " + e.what());
+  }
+  if (n["materials"]) {
+    std::string m = n["materials"].as<std::string>();
+    if (!m.empty() && m[0] != '/') n["materials"] = folderOf(s.dem_scenario) + "/" + m;
+  }
+  for (const auto& kv : params) {
+    if (kv.first == "speed_mps") n["tool"]["speed"] = kv.second;
+    else if (kv.first == "rotor_rpm") n["tool"]["rpm"] = kv.second;
+    else if (kv.first == "depth_m") n["tool"]["depth"] = kv.second;
+    else if (kv.first == "straw_length_m") n["straw"]["lengths"] = std::vector<double>{kv.second};
+    else if (kv.first == "seed") n["seed"] = static_cast<long>(kv.second);
+    else throw DoeError(s.source + ": parameter \"" + kv.first + "\" has no DEM scenario key (speed_mps, rotor_rpm, depth_m, straw_length_m, seed)");
+  }
+  n["output"]["dir"] = out_dir;
+  n["output"]["vtk_frames"] = 0;
+  std::ofstream f(path);
+  if (!f) throw DoeError(path + ": cannot write");
+  f << n << "\n";
 }
 
 std::map<std::string, double> runResponseSurface(const Scenario& s,

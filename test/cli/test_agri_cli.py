@@ -288,6 +288,23 @@ class DemCli(Base):
         with open(os.path.join(full, "final.ckpt"), "rb") as a, open(os.path.join(cut, "final.ckpt"), "rb") as b:
             self.assertEqual(a.read(), b.read())
 
+    def test_sweep_runs_the_dem_at_each_design_point(self):
+        scen = self.path("dem_sweep.yaml", "type: dem\n"
+                         f"dem_scenario: {os.path.join(SRC, 'test', 'data', 'dem_tiny.yaml')}\n"
+                         "parameters: {speed_mps: 1.09, rotor_rpm: 281.5}\n"
+                         "map: {X1: speed_mps, X2: rotor_rpm}\n"
+                         "responses: {P: mean_power_w, S: flatness_mm}\n")
+        design = self.path("design.csv", "run,X1,X2\n1,0.9,240\n2,1.2,300\n")
+        out = self.path("dem_responses.csv")
+        p = agri("doe", "sweep", design, "--scenario", scen, "--jobs", "2", "--out", out)
+        self.assertIn("2 ok, 0 failed", p.stderr)
+        with open(out) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([r["status"] for r in rows], ["ok", "ok"])
+        for r in rows:
+            self.assertTrue(math.isfinite(float(r["P"])) and math.isfinite(float(r["S"])))
+        self.assertNotEqual(rows[0]["P"], rows[1]["P"])  # the points really differ
+
     def test_bad_scenarios(self):
         bad = self.path("bad.yaml", "seed: 1\n")
         self.fails_with(["dem", "run", bad], "bad.yaml", "materials")

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
 
 namespace agri_machine_stack {
 namespace cli {
@@ -14,6 +16,8 @@ void addDoeCommand(CLI::App& app);
 void addQualityCommands(CLI::App& app);
 /// Registers `agri bag import` and `agri bag sample`.
 void addBagCommands(CLI::App& app);
+/// Runs an `agri dem run` scenario in this process; returns its summary.
+nlohmann::json runDemScenario(const std::string& scenario);
 /// Registers `agri dem run`.
 void addDemCommand(CLI::App& app);
 /// Registers `agri doe sweep` (on doe) and `agri scenario run` (on app).

@@ -18,7 +18,9 @@ struct Scenario {
   std::string type;                           ///< response_surface | dem
   std::map<std::string, double> parameters;   ///< defaults
   std::map<std::string, std::string> map;     ///< design column -> parameter
-  std::map<std::string, std::string> models;  ///< response -> model YAML (response_surface)
+  std::map<std::string, std::string> models;  ///< response -> model YAML (response_surface) or
+                                              ///< response -> summary.json key (dem)
+  std::string dem_scenario;                   ///< dem: the base `agri dem run` scenario
   std::map<std::string, double> noise_sd;     ///< response -> sd
   long seed = 1;
   double delay_s = 0.0;                       ///< simulated cost per point
@@ -32,6 +34,12 @@ Scenario loadScenario(const std::string& path);
 /// parameter of the same name). A column that names no parameter throws.
 std::map<std::string, double> applyPoint(const Scenario& s,
                                          const std::map<std::string, double>& point);
+
+/// The DEM scenario keys the dem type's parameters set: speed_mps -> tool.speed, rotor_rpm ->
+/// tool.rpm, depth_m -> tool.depth, straw_length_m -> straw.lengths [x], seed -> seed.
+/// Writes the base scenario with them applied (and output.dir = out_dir) to `path`.
+void writeDemPoint(const Scenario& s, const std::map<std::string, double>& params,
+                   const std::string& out_dir, const std::string& path);
 
 /// Runs a response_surface scenario at the given parameters; `point_index` decorrelates the
 /// noise of different points. Throws DoeError (e.g. a parameter outside a model's fitted
