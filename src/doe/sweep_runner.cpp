@@ -114,24 +114,24 @@ std::vector<PointOutcome> runSweep(const std::vector<SweepPoint>& points, const 
   if (o.jobs < 1) throw DoeError("--jobs must be >= 1");
   makeDirs(o.work_dir);
   std::vector<PointOutcome> out(points.size());
-  std::vector<size_t> todo;
+  std::vector<size_t> to_run;
   for (size_t i = 0; i < points.size(); ++i) {
     out[i].index = points[i].index;
     if (readOutcome(pointDir(o, points[i].index), out[i])) {
       out[i].reused = true;
     } else {
-      todo.push_back(i);
+      to_run.push_back(i);
     }
   }
   if (progress) {
-    std::cerr << "[sweep] " << points.size() << " points, " << points.size() - todo.size()
-              << " already done, running " << todo.size() << " on " << o.jobs << " jobs\n";
+    std::cerr << "[sweep] " << points.size() << " points, " << points.size() - to_run.size()
+              << " already done, running " << to_run.size() << " on " << o.jobs << " jobs\n";
   }
   std::map<pid_t, size_t> running;
   size_t next = 0, done = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < o.jobs) {
-      const size_t i = todo[next++];
+  while (next < to_run.size() || !running.empty()) {
+    while (next < to_run.size() && static_cast<int>(running.size()) < o.jobs) {
+      const size_t i = to_run[next++];
       running[spawnPoint(o, points[i])] = i;
     }
     int status = 0;
@@ -158,7 +158,7 @@ std::vector<PointOutcome> runSweep(const std::vector<SweepPoint>& points, const 
     ++done;
     if (progress) {
       std::cerr << "[sweep] point " << points[i].index << " " << (out[i].ok ? "ok" : "FAILED: " + out[i].error)
-                << " (" << done << "/" << todo.size() << ")\n";
+                << " (" << done << "/" << to_run.size() << ")\n";
     }
   }
   return out;
