@@ -31,8 +31,10 @@ MaterialTable loadMaterials(const std::string& path) {
       const std::string where = "interactions[" + std::to_string(k++) + "]";
       if (!i["a"] || !i["b"]) throw DemError(path + ": " + where + " needs a and b");
       const int a = m.index(i["a"].as<std::string>()), b = m.index(i["b"].as<std::string>());
-      m.setInteraction(a, b, {need(i, "restitution", where), need(i, "friction", where),
-                              need(i, "rolling_friction", where)});
+      Interaction in{need(i, "restitution", where), need(i, "friction", where),
+                     need(i, "rolling_friction", where)};
+      if (i["surface_energy"]) in.surface_energy = i["surface_energy"].as<double>();
+      m.setInteraction(a, b, in);
     }
     m.finalise();
   } catch (const YAML::Exception& e) {

@@ -8,8 +8,14 @@
 namespace agri_machine_stack {
 namespace dem {
 
-NeighborList::NeighborList(double skin) : skin_(skin) {
+NeighborList::NeighborList(double skin, double range) : skin_(skin), range_(range) {
   if (!(skin > 0.0)) throw DemError("the neighbour skin must be > 0 m");
+  if (!(range >= 0.0)) throw DemError("the interaction range beyond contact must be >= 0 m");
+}
+
+size_t NeighborList::firstPairOf(uint32_t i) const {
+  return static_cast<size_t>(std::lower_bound(pairs_.begin(), pairs_.end(), std::make_pair(i, uint32_t{0})) -
+                             pairs_.begin());
 }
 
 double NeighborList::maxDisplacement(const Particles& p) const {
@@ -35,11 +41,10 @@ void NeighborList::build(const Particles& p) {
   std::vector<Vec3> old_shear;
   old_pairs.swap(pairs_);
   old_shear.swap(shear_);
-  pair_start_.assign(n + 1, 0);
-  pair_of_.clear();
+  held_.clear();
   if (n < 2) return;
   const double rmax = *std::max_element(p.radius.begin(), p.radius.end());
-  const double cell = 2.0 * rmax + skin_;
+  const double cell = 2.0 * rmax + skin_ + range_;
   const auto [xmin, xmax] = std::minmax_element(p.x.begin(), p.x.end());
   const auto [ymin, ymax] = std::minmax_element(p.y.begin(), p.y.end());
   const auto [zmin, zmax] = std::minmax_element(p.z.begin(), p.z.end());
@@ -49,66 +54,58 @@ void NeighborList::build(const Particles& p) {
   const int nz = std::max(1, static_cast<int>((*zmax - oz) / cell) + 1);
   const size_t ncell = static_cast<size_t>(nx) * ny * nz;
   std::vector<uint32_t> cell_of(n);
+  std::vector<int> cx(n), cy(n), cz(n);
   cell_start_.assign(ncell + 1, 0);
-  auto index = [&](int ix, int iy, int iz) { return (static_cast<size_t>(iz) * ny + iy) * nx + ix; };
+  // x slowest: cells (and a cell-ordered particle array) run along the bin's length.
+  auto index = [&](int ix, int iy, int iz) { return (static_cast<size_t>(ix) * ny + iy) * nz + iz; };
   for (size_t i = 0; i < n; ++i) {
-    const int ix = std::min(nx - 1, static_cast<int>((p.x[i] - ox) / cell));
-    const int iy = std::min(ny - 1, static_cast<int>((p.y[i] - oy) / cell));
-    const int iz = std::min(nz - 1, static_cast<int>((p.z[i] - oz) / cell));
-    cell_of[i] = static_cast<uint32_t>(index(ix, iy, iz));
+    cx[i] = std::min(nx - 1, static_cast<int>((p.x[i] - ox) / cell));
+    cy[i] = std::min(ny - 1, static_cast<int>((p.y[i] - oy) / cell));
+    cz[i] = std::min(nz - 1, static_cast<int>((p.z[i] - oz) / cell));
+    cell_of[i] = static_cast<uint32_t>(index(cx[i], cy[i], cz[i]));
     ++cell_start_[cell_of[i] + 1];
   }
   for (size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.assign(n, 0);
   std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
-  for (int iz = 0; iz < nz; ++iz) {
-    for (int iy = 0; iy < ny; ++iy) {
-      for (int ix = 0; ix < nx; ++ix) {
-        const size_t c = index(ix, iy, iz);
-        for (uint32_t a = cell_start_[c]; a < cell_start_[c + 1]; ++a) {
-          const uint32_t i = cell_items_[a];
-          for (int dz = -1; dz <= 1; ++dz) {
-            for (int dy = -1; dy <= 1; ++dy) {
-              for (int dx = -1; dx <= 1; ++dx) {
-                const int jx = ix + dx, jy = iy + dy, jz = iz + dz;
-                if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
-                const size_t d = index(jx, jy, jz);
-                for (uint32_t b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
-                  const uint32_t j = cell_items_[b];
-                  if (j <= i) continue;
-                  const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j], ddz = p.z[i] - p.z[j];
-                  const double cut = p.radius[i] + p.radius[j] + skin_;
-                  if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) pairs_.emplace_back(i, j);
-                }
-              }
-            }
+  // Particle by particle, its partners j > i in ascending order: the list comes out sorted.
+  std::vector<uint32_t> mine;
+  for (uint32_t i = 0; i < n; ++i) {
+    mine.clear();
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int jx = cx[i] + dx;
+      if (jx < 0 || jx >= nx) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int jy = cy[i] + dy;
+        if (jy < 0 || jy >= ny) continue;
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int jz = cz[i] + dz;
+          if (jz < 0 || jz >= nz) continue;
+          const size_t d = index(jx, jy, jz);
+          for (uint32_t b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
+            const uint32_t j = cell_items_[b];
+            if (j <= i) continue;
+            const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j], ddz = p.z[i] - p.z[j];
+            const double cut = p.radius[i] + p.radius[j] + skin_ + range_;
+            if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) mine.push_back(j);
           }
         }
       }
     }
-  }
-  std::sort(pairs_.begin(), pairs_.end());  // deterministic order, whatever the cells
-  // Per-particle pair lists in ascending pair order (the order forces are summed in).
-  for (const auto& pr : pairs_) {
-    ++pair_start_[pr.first + 1];
-    ++pair_start_[pr.second + 1];
-  }
-  for (size_t i = 0; i < n; ++i) pair_start_[i + 1] += pair_start_[i];
-  pair_of_.assign(2 * pairs_.size(), 0);
-  {
-    std::vector<uint32_t> fill(pair_start_.begin(), pair_start_.end() - 1);
-    for (size_t k = 0; k < pairs_.size(); ++k) {
-      pair_of_[fill[pairs_[k].first]++] = static_cast<uint32_t>(k);
-      pair_of_[fill[pairs_[k].second]++] = static_cast<uint32_t>(k);
-    }
+    std::sort(mine.begin(), mine.end());
+    for (uint32_t j : mine) pairs_.emplace_back(i, j);
   }
   // Carry the contact history over to the pairs that remain (both lists are sorted).
   shear_.assign(pairs_.size(), Vec3::Zero());
+  held_.assign(pairs_.size(), 0);
   size_t a = 0;
   for (size_t k = 0; k < pairs_.size(); ++k) {
     while (a < old_pairs.size() && old_pairs[a] < pairs_[k]) ++a;
-    if (a < old_pairs.size() && old_pairs[a] == pairs_[k]) shear_[k] = old_shear[a];
+    if (a < old_pairs.size() && old_pairs[a] == pairs_[k] && !old_shear[a].isZero(0.0)) {
+      shear_[k] = old_shear[a];
+      held_[k] = 1;
+    }
   }
 }
 

@@ -89,7 +89,7 @@ void Simulation::toolForces(StepStats& s) {
       const ContactForce f = hertzMindlin(pp, in, dt_, xi);
       p_.addForce(i, f.force);
       p_.addTorque(i, (-r * n).cross(f.tangential));
-      p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, r, w));
+      p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, w));
       tool.force -= f.force;
       tool.torque += (point - tool.axis_point).cross(-f.force);
       ++s.contacts;
@@ -162,17 +162,35 @@ void Simulation::bondForce(Bond& b) {
   p_.addTorque(j, (rj * n).cross(-b.state.shear_force) - m);
 }
 
+void Simulation::makeNeighborList() {
+  double rmin = 1e300, rmax = 0.0;
+  for (double r : p_.radius) {
+    rmin = std::min(rmin, r);
+    rmax = std::max(rmax, r);
+  }
+  // JKR pairs attract across a gap up to -d_c, largest at the largest R* (rmax / 2).
+  double range = 0.0;
+  for (size_t a = 0; a < mat_.count(); ++a) {
+    for (size_t b = 0; b < mat_.count(); ++b) {
+      const PairParameters& pp = mat_.pair(static_cast<int>(a), static_cast<int>(b));
+      if (pp.surface_energy > 0.0) range = std::max(range, -JkrNormal::cutoffOverlap(pp, 0.5 * rmax));
+    }
+  }
+  nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin, range);
+  part_.built_for = -1;  // a new list counts its builds from zero again
+}
+
 void Simulation::initialise() {
   if (p_.size() == 0) throw DemError("no particles to simulate");
-  double rmin = 1e300, tr = 1e300;
+  double tr = 1e300;
   for (size_t i = 0; i < p_.size(); ++i) {
-    rmin = std::min(rmin, p_.radius[i]);
     tr = std::min(tr, rayleighTime(mat_.species(p_.species[i]), p_.radius[i]));
   }
   dt_ = opt_.dt > 0 ? opt_.dt : opt_.rayleigh_fraction * tr;
-  nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin);
+  makeNeighborList();
   nl_->build(p_);
   wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
+  wall_held_.assign(p_.size() * walls_.size(), 0);
   tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
   StepStats s;
   computeForces(s);  // forces at t = 0 for the first half kick
@@ -184,9 +202,7 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt)
   t_ = t;
   step_ = step;
   dt_ = dt;
-  double rmin = 1e300;
-  for (double r : p_.radius) rmin = std::min(rmin, r);
-  nl_ = std::make_unique<NeighborList>(opt_.skin > 0 ? opt_.skin : 0.5 * rmin);
+  makeNeighborList();
   nl_->build(p_);
   sizeHistory();
   const size_t nw = walls_.size(), nt = tools_.size();
@@ -196,16 +212,19 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt)
       if (i < p_.size() && j - 0xC0000000u < nt) tool_shear_[i * nt + (j - 0xC0000000u)] = kv.second;
     } else if (j >= 0x80000000u) {
       if (i < p_.size() && j - 0x80000000u < nw) wall_shear_[i * nw + (j - 0x80000000u)] = kv.second;
+      if (i < p_.size() && j - 0x80000000u < nw) wall_held_[i * nw + (j - 0x80000000u)] = 1;
     } else {
       const long k = nl_->find(i, j);
       if (k < 0) throw DemError("restore: a contact in the history is not a neighbour pair");
       nl_->shear(static_cast<size_t>(k)) = kv.second;
+      nl_->held()[static_cast<size_t>(k)] = 1;
     }
   }
 }
 
 void Simulation::sizeHistory() {
   wall_shear_.resize(p_.size() * walls_.size(), Vec3::Zero());
+  wall_held_.resize(p_.size() * walls_.size(), 1);
   tool_shear_.resize(p_.size() * tools_.size(), Vec3::Zero());
 }
 
@@ -229,85 +248,121 @@ Simulation::History Simulation::history() const {
   return h;
 }
 
-void Simulation::halfKick() {
+double Simulation::kickDrift() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
   clump_of_.resize(n, -1);
-  for (auto& c : clumps_) c.halfKick(dt_);
-#pragma omp parallel for schedule(static)
-  for (long ii = 0; ii < static_cast<long>(n); ++ii) {
-    const size_t i = static_cast<size_t>(ii);
-    if (clump_of_[i] >= 0) continue;
-    const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
-    p_.vx[i] += a * p_.fx[i];
-    p_.vy[i] += a * p_.fy[i];
-    p_.vz[i] += a * p_.fz[i];
-    p_.wx[i] += b * p_.tx[i];
-    p_.wy[i] += b * p_.ty[i];
-    p_.wz[i] += b * p_.tz[i];
-  }
-}
-
-void Simulation::drift() {
-  const size_t n = p_.size();
   for (auto& c : clumps_) {
+    c.halfKick(dt_);
     c.drift(dt_);
     c.placeMembers(p_);
   }
-#pragma omp parallel for schedule(static)
+  const auto& x0 = nl_->x0();
+  const auto& y0 = nl_->y0();
+  const auto& z0 = nl_->z0();
+  const bool track = x0.size() == n;
+  double m2 = track ? 0.0 : 1e300;
+#pragma omp parallel for schedule(static) reduction(max : m2)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    if (clump_of_[i] >= 0) continue;
-    p_.x[i] += dt_ * p_.vx[i];
-    p_.y[i] += dt_ * p_.vy[i];
-    p_.z[i] += dt_ * p_.vz[i];
+    if (clump_of_[i] < 0) {
+      const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
+      p_.vx[i] += a * p_.fx[i];
+      p_.vy[i] += a * p_.fy[i];
+      p_.vz[i] += a * p_.fz[i];
+      p_.wx[i] += b * p_.tx[i];
+      p_.wy[i] += b * p_.ty[i];
+      p_.wz[i] += b * p_.tz[i];
+      p_.x[i] += dt_ * p_.vx[i];
+      p_.y[i] += dt_ * p_.vy[i];
+      p_.z[i] += dt_ * p_.vz[i];
+    }
+    if (track) {
+      const double dx = p_.x[i] - x0[i], dy = p_.y[i] - y0[i], dz = p_.z[i] - z0[i];
+      m2 = std::max(m2, dx * dx + dy * dy + dz * dz);
+    }
   }
+  return m2;
 }
 
-int Simulation::pairForce(size_t k, double* out) {
-  for (int q = 0; q < 9; ++q) out[q] = 0.0;
+long Simulation::finalKick() {
+  const double h = 0.5 * dt_;
+  const size_t n = p_.size();
+  for (auto& c : clumps_) c.halfKick(dt_);
+  const double vmax2 = opt_.max_speed * opt_.max_speed;
+  long bad = static_cast<long>(n);
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (long ii = 0; ii < static_cast<long>(n); ++ii) {
+    const size_t i = static_cast<size_t>(ii);
+    if (clump_of_[i] < 0) {
+      const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
+      p_.vx[i] += a * p_.fx[i];
+      p_.vy[i] += a * p_.fy[i];
+      p_.vz[i] += a * p_.fz[i];
+      p_.wx[i] += b * p_.tx[i];
+      p_.wy[i] += b * p_.ty[i];
+      p_.wz[i] += b * p_.tz[i];
+    }
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+    if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2) bad = std::min(bad, ii);
+  }
+  return bad < static_cast<long>(n) ? bad : -1;
+}
+
+bool Simulation::pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj) {
   const uint32_t i = nl_->pairs()[k].first, j = nl_->pairs()[k].second;
-  if (i < clump_of_.size() && clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]) return 0;  // same body
   const double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j], dz = p_.z[i] - p_.z[j];
   const double ri = p_.radius[i], rj = p_.radius[j];
   const double d2 = dx * dx + dy * dy + dz * dz;
-  Vec3& xi = nl_->shear(k);
-  if (d2 >= (ri + rj) * (ri + rj) || d2 <= 0.0) {
-    xi.setZero();  // not touching: no history
-    return 0;
+  uint8_t& held = nl_->held()[k];
+  const double reach_max = ri + rj + nl_->range();  // no pair interacts beyond this
+  bool apart = d2 >= reach_max * reach_max || d2 <= 0.0 || (clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]);
+  const PairParameters& pp = mat_.pair(p_.species[i], p_.species[j]);
+  if (!apart) {
+    double reach = ri + rj;
+    if (pp.surface_energy > 0.0) reach -= JkrNormal::cutoffOverlap(pp, ri * rj / (ri + rj));
+    apart = d2 >= reach * reach;
   }
+  if (apart) {
+    if (held) {
+      nl_->shear(k).setZero();  // apart: the history goes
+      held = 0;
+    }
+    return false;
+  }
+  held = 1;
   const Vec3 d(dx, dy, dz);
   const double dist = std::sqrt(d2);
-  const double overlap = ri + rj - dist;
   ContactInput c;
   c.normal = d / dist;
-  c.overlap = overlap;
+  c.overlap = ri + rj - dist;
   c.r_eff = ri * rj / (ri + rj);
   c.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
   const Vec3 wi = p_.spin(i), wj = p_.spin(j);
   c.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * c.normal) - wj.cross(rj * c.normal);
-  const PairParameters& pp = mat_.pair(p_.species[i], p_.species[j]);
-  const ContactForce f = hertzMindlin(pp, c, dt_, xi);
-  const Vec3 ti = (-ri * c.normal).cross(f.tangential) + ConstantTorqueRolling::torque(pp, f.normal_magnitude, ri, wi);
-  const Vec3 tj = (rj * c.normal).cross(-f.tangential) + ConstantTorqueRolling::torque(pp, f.normal_magnitude, rj, wj);
-  for (int q = 0; q < 3; ++q) {
-    out[q] = f.force[q];
-    out[3 + q] = ti[q];
-    out[6 + q] = tj[q];
-  }
-  return 1;
+  const ContactForce cf = hertzMindlin(pp, c, dt_, nl_->shear(k));
+  f = cf.force;
+  ti = (-ri * c.normal).cross(cf.tangential) + ConstantTorqueRolling::torque(pp, cf.normal_load, ri, wi);
+  tj = (rj * c.normal).cross(-cf.tangential) + ConstantTorqueRolling::torque(pp, cf.normal_load, rj, wj);
+  return true;
 }
 
 void Simulation::wallForce(uint32_t i, size_t w, StepStats& s) {
   const PlaneWall& wall = walls_[w];
   const double r = p_.radius[i];
-  const double dist = (p_.position(i) - wall.point).dot(wall.normal);
+  const double dist = (p_.x[i] - wall.point.x()) * wall.normal.x() + (p_.y[i] - wall.point.y()) * wall.normal.y() +
+                      (p_.z[i] - wall.point.z()) * wall.normal.z();
   const double overlap = r - dist;
-  Vec3& xi = wall_shear_[i * walls_.size() + w];
+  const size_t slot = i * walls_.size() + w;
+  Vec3& xi = wall_shear_[slot];
   if (overlap <= 0.0) {
-    xi.setZero();
+    if (wall_held_[slot]) {
+      xi.setZero();
+      wall_held_[slot] = 0;
+    }
     return;
   }
+  wall_held_[slot] = 1;
   ContactInput c;
   c.normal = wall.normal;
   c.overlap = overlap;
@@ -319,57 +374,195 @@ void Simulation::wallForce(uint32_t i, size_t w, StepStats& s) {
   const ContactForce f = hertzMindlin(pp, c, dt_, xi);
   p_.addForce(i, f.force);
   p_.addTorque(i, (-r * c.normal).cross(f.tangential));
-  p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_magnitude, r, wi));
+  p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, wi));
   ++s.contacts;
+}
+
+void Simulation::preparePartition() {
+  ForcePartition& fp = part_;
+  const int T = std::max(1, omp_get_max_threads());
+  if (fp.built_for == nl_->builds() && fp.threads == T && fp.bound.size() == static_cast<size_t>(T) + 1 &&
+      fp.bound.back() == p_.size()) {
+    prepareWallCandidates();
+    return;
+  }
+  fp.wall_geometry.clear();  // the candidates follow the new list
+  const size_t n = p_.size();
+  const auto& pairs = nl_->pairs();
+  fp.built_for = nl_->builds();
+  fp.threads = T;
+  fp.bound.assign(T + 1, 0);
+  fp.block.assign(T + 1, 0);
+  // Split the pairs evenly (each thread's i range holds about as many pairs).
+  for (int t = 1; t < T; ++t) {
+    const size_t k = pairs.size() * static_cast<size_t>(t) / T;
+    fp.bound[t] = k < pairs.size() ? pairs[k].first : static_cast<uint32_t>(n);
+    fp.bound[t] = std::max(fp.bound[t], fp.bound[t - 1]);
+  }
+  fp.bound[T] = static_cast<uint32_t>(n);
+  for (int t = 0; t <= T; ++t) fp.block[t] = t == T ? pairs.size() : nl_->firstPairOf(fp.bound[t]);
+  auto owner = [&](uint32_t i) {
+    return static_cast<int>(std::upper_bound(fp.bound.begin(), fp.bound.end(), i) - fp.bound.begin()) - 1;
+  };
+  fp.cross.clear();
+  fp.cross_block.assign(T + 1, 0);
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> lower(T);
+  for (int t = 0; t < T; ++t) {
+    fp.cross_block[t] = fp.cross.size();
+    for (size_t k = fp.block[t]; k < fp.block[t + 1]; ++k) {
+      if (pairs[k].second < fp.bound[t + 1]) continue;
+      lower[owner(pairs[k].second)].emplace_back(pairs[k].second, static_cast<uint32_t>(fp.cross.size()));
+      fp.cross.push_back(static_cast<uint32_t>(k));
+    }
+  }
+  fp.cross_block[T] = fp.cross.size();
+  fp.lower.clear();
+  fp.lower_block.assign(T + 1, 0);
+  for (int t = 0; t < T; ++t) {
+    std::sort(lower[t].begin(), lower[t].end());  // by j, then slot (= ascending pair index)
+    fp.lower_block[t] = fp.lower.size();
+    fp.lower.insert(fp.lower.end(), lower[t].begin(), lower[t].end());
+  }
+  fp.lower_block[T] = fp.lower.size();
+  fp.out.assign(9 * fp.cross.size(), 0.0);
+  prepareWallCandidates();
+}
+
+void Simulation::prepareWallCandidates() {
+  ForcePartition& fp = part_;
+  std::vector<double> geometry;
+  for (const auto& w : walls_) {
+    for (int q = 0; q < 3; ++q) geometry.push_back(w.point[q]);
+    for (int q = 0; q < 3; ++q) geometry.push_back(w.normal[q]);
+  }
+  if (!fp.wall_geometry.empty() && geometry == fp.wall_geometry) return;
+  if (walls_.empty() && fp.wall_block.size() == fp.bound.size()) return;
+  fp.wall_geometry = geometry;
+  fp.walls.clear();
+  const size_t nw = walls_.size();
+  const double reach = nl_->skin();  // > the skin / 2 a particle may move before a rebuild
+  for (uint32_t i = 0; i < p_.size(); ++i) {
+    for (size_t w = 0; w < nw; ++w) {
+      const PlaneWall& wall = walls_[w];
+      const double dist = (p_.position(i) - wall.point).dot(wall.normal);
+      if (dist < p_.radius[i] + reach) {
+        fp.walls.emplace_back(i, static_cast<uint32_t>(w));
+      } else if (wall_held_[i * nw + w]) {
+        wall_shear_[i * nw + w].setZero();  // out of reach: its contact has ended
+        wall_held_[i * nw + w] = 0;
+      }
+    }
+  }
+  fp.wall_block.assign(fp.bound.size(), 0);
+  for (size_t t = 0; t < fp.bound.size(); ++t) {
+    fp.wall_block[t] = static_cast<size_t>(
+        std::lower_bound(fp.walls.begin(), fp.walls.end(), std::make_pair(fp.bound[t], uint32_t{0})) - fp.walls.begin());
+  }
+}
+
+long Simulation::wallsOfRange(int t) {
+  StepStats local;
+  for (size_t a = part_.wall_block[t]; a < part_.wall_block[t + 1]; ++a) {
+    wallForce(part_.walls[a].first, part_.walls[a].second, local);
+  }
+  return local.contacts;
+}
+
+long Simulation::forcesOfRange(int t, bool walls) {
+  const ForcePartition& fp = part_;
+  const auto& pairs = nl_->pairs();
+  const Vec3 g = opt_.gravity;
+  long contacts = 0;
+  for (uint32_t i = fp.bound[t]; i < fp.bound[t + 1]; ++i) {
+    p_.fx[i] = p_.mass[i] * g.x();
+    p_.fy[i] = p_.mass[i] * g.y();
+    p_.fz[i] = p_.mass[i] * g.z();
+    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+  }
+  for (size_t a = fp.lower_block[t]; a < fp.lower_block[t + 1]; ++a) {
+    const uint32_t j = fp.lower[a].first;
+    const double* o = fp.out.data() + 9 * static_cast<size_t>(fp.lower[a].second);
+    p_.fx[j] += -o[0];
+    p_.fy[j] += -o[1];
+    p_.fz[j] += -o[2];
+    p_.tx[j] += o[6];
+    p_.ty[j] += o[7];
+    p_.tz[j] += o[8];
+  }
+  size_t c = fp.cross_block[t];
+  Vec3 f, ti, tj;
+  for (size_t k = fp.block[t]; k < fp.block[t + 1]; ++k) {
+    const uint32_t i = pairs[k].first, j = pairs[k].second;
+    if (c < fp.cross_block[t + 1] && fp.cross[c] == k) {
+      const double* o = fp.out.data() + 9 * c;
+      p_.fx[i] += o[0];
+      p_.fy[i] += o[1];
+      p_.fz[i] += o[2];
+      p_.tx[i] += o[3];
+      p_.ty[i] += o[4];
+      p_.tz[i] += o[5];
+      ++c;
+      continue;
+    }
+    if (!pairContact(k, f, ti, tj)) continue;
+    ++contacts;
+    p_.fx[i] += f.x();
+    p_.fy[i] += f.y();
+    p_.fz[i] += f.z();
+    p_.tx[i] += ti.x();
+    p_.ty[i] += ti.y();
+    p_.tz[i] += ti.z();
+    p_.fx[j] += -f.x();
+    p_.fy[j] += -f.y();
+    p_.fz[j] += -f.z();
+    p_.tx[j] += tj.x();
+    p_.ty[j] += tj.y();
+    p_.tz[j] += tj.z();
+  }
+  if (walls) contacts += wallsOfRange(t);
+  return contacts;
 }
 
 void Simulation::computeForces(StepStats& s) {
   const size_t n = p_.size();
-  for (size_t i = 0; i < n; ++i) {
-    p_.fx[i] = p_.mass[i] * opt_.gravity.x();
-    p_.fy[i] = p_.mass[i] * opt_.gravity.y();
-    p_.fz[i] = p_.mass[i] * opt_.gravity.z();
-    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
-  }
+  clump_of_.resize(n, -1);
   sizeHistory();
-  // Pairs in parallel, each into its own slot; each particle then sums its pairs in
-  // ascending pair order (a pair that does not touch adds exact zeros), so the result does
-  // not depend on the thread count or on when the neighbour list was last rebuilt.
-  const long npairs = static_cast<long>(nl_->pairs().size());
-  pair_out_.resize(static_cast<size_t>(npairs) * 9);
+  preparePartition();
+  // Every particle sums gravity, then its pair forces in ascending pair order, then bonds,
+  // walls and tools: the same sum whatever the thread count or the last rebuild.
+  const long ncross = static_cast<long>(part_.cross.size());
   long contacts = 0;
 #pragma omp parallel for schedule(static) reduction(+ : contacts)
-  for (long k = 0; k < npairs; ++k) contacts += pairForce(static_cast<size_t>(k), pair_out_.data() + 9 * k);
-  s.contacts += contacts;
-  const auto& start = nl_->pairStart();
-  const auto& of = nl_->pairOf();
-  const auto& pairs = nl_->pairs();
-#pragma omp parallel for schedule(static)
-  for (long ii = 0; ii < static_cast<long>(n); ++ii) {
-    const uint32_t i = static_cast<uint32_t>(ii);
-    for (uint32_t a = start[i]; a < start[i + 1]; ++a) {
-      const uint32_t k = of[a];
-      const double* o = pair_out_.data() + 9 * static_cast<size_t>(k);
-      const bool first = pairs[k].first == i;
-      const double sign = first ? 1.0 : -1.0;
-      const double* t = first ? o + 3 : o + 6;
-      p_.fx[i] += sign * o[0];
-      p_.fy[i] += sign * o[1];
-      p_.fz[i] += sign * o[2];
-      p_.tx[i] += t[0];
-      p_.ty[i] += t[1];
-      p_.tz[i] += t[2];
+  for (long c = 0; c < ncross; ++c) {
+    Vec3 f, ti, tj;
+    double* o = part_.out.data() + 9 * c;
+    if (pairContact(part_.cross[static_cast<size_t>(c)], f, ti, tj)) {
+      ++contacts;
+      for (int q = 0; q < 3; ++q) {
+        o[q] = f[q];
+        o[3 + q] = ti[q];
+        o[6 + q] = tj[q];
+      }
+    } else {
+      for (int q = 0; q < 9; ++q) o[q] = 0.0;
     }
   }
-  for (auto& b : bonds_) bondForce(b);
-  long wall_contacts = 0;
-#pragma omp parallel for schedule(static) reduction(+ : wall_contacts)
-  for (long i = 0; i < static_cast<long>(n); ++i) {
-    StepStats local;
-    for (size_t w = 0; w < walls_.size(); ++w) wallForce(static_cast<uint32_t>(i), w, local);
-    wall_contacts += local.contacts;
+  const bool walls_with_pairs = bonds_.empty();  // bonds come between pairs and walls
+  const int T = part_.threads;
+#pragma omp parallel num_threads(T) reduction(+ : contacts)
+  {
+    const int nth = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < T; t += nth) contacts += forcesOfRange(t, walls_with_pairs);
   }
-  s.contacts += wall_contacts;
+  for (auto& b : bonds_) bondForce(b);
+  if (!walls_with_pairs) {
+#pragma omp parallel num_threads(T) reduction(+ : contacts)
+    {
+      const int nth = omp_get_num_threads(), me = omp_get_thread_num();
+      for (int t = me; t < T; t += nth) contacts += wallsOfRange(t);
+    }
+  }
+  s.contacts += contacts;
   toolForces(s);
   // Clumps gather their members' forces and torques (members carry no own gravity).
   for (auto& c : clumps_) {
@@ -384,32 +577,29 @@ void Simulation::computeForces(StepStats& s) {
   }
 }
 
-void Simulation::checkBlowUp() const {
-  const double vmax2 = opt_.max_speed * opt_.max_speed;
-  for (size_t i = 0; i < p_.size(); ++i) {
-    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
-    if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2) {
-      std::ostringstream s;
-      s << "blow-up at step " << step_ << " (t = " << t_ << " s): particle " << i << " has speed "
-        << std::sqrt(v2) << " m/s (limit " << opt_.max_speed << "); reduce dt (now " << dt_ << " s)";
-      throw DemError(s.str());
-    }
-  }
+void Simulation::reportBlowUp(size_t i) const {
+  const double v = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+  std::ostringstream s;
+  s << "blow-up at step " << step_ << " (t = " << t_ << " s): particle " << i << " has speed " << v
+    << " m/s (limit " << opt_.max_speed << "); reduce dt (now " << dt_ << " s)";
+  throw DemError(s.str());
 }
 
 StepStats Simulation::step() {
+  // The step, in order (LIGGGHTS verlet.cpp): half kick and drift (with the largest
+  // displacement since the last neighbour build), neighbour rebuild when a particle moved
+  // more than half the skin, forces, second half kick, blow-up check.
   StepStats s;
-  halfKick();
-  drift();
-  if (nl_->needsRebuild(p_)) {
+  const double moved2 = kickDrift();
+  if (moved2 > 0.25 * nl_->skin() * nl_->skin()) {
     nl_->build(p_);
     s.rebuilt = true;
   }
   computeForces(s);
-  halfKick();
+  const long bad = finalKick();
   t_ += dt_;
   ++step_;
-  checkBlowUp();
+  if (bad >= 0) reportBlowUp(static_cast<size_t>(bad));
   return s;
 }
 

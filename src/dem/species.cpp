@@ -39,9 +39,10 @@ void MaterialTable::setInteraction(int a, int b, const Interaction& in) {
   if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n) {
     throw DemError("interaction between unknown species");
   }
-  if (!(in.restitution > 0.0 && in.restitution <= 1.0) || in.friction < 0 || in.rolling_friction < 0) {
+  if (!(in.restitution > 0.0 && in.restitution <= 1.0) || in.friction < 0 || in.rolling_friction < 0 ||
+      !(in.surface_energy >= 0.0)) {
     throw DemError("interaction " + species_[a].name + "-" + species_[b].name +
-                   ": restitution must be in (0, 1], frictions >= 0");
+                   ": restitution must be in (0, 1], frictions and surface energy >= 0");
   }
   interactions_[a * n + b] = interactions_[b * n + a] = in;
   set_[a * n + b] = set_[b * n + a] = true;
@@ -72,6 +73,8 @@ void MaterialTable::finalise() {
       p.friction = in.friction;
       p.rolling_friction = in.rolling_friction;
       p.restitution = in.restitution;
+      p.surface_energy = in.surface_energy;
+      p.sqrt_st_over_sn = std::sqrt(4.0 * p.g_star / p.e_star);
       pairs_[a * n + b] = p;
     }
   }

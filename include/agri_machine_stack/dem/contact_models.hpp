@@ -1,11 +1,20 @@
-// Composable contact parts (LIGGGHTS pair styles, EDEM physics): Hertz normal force with
-// restitution damping, Mindlin no-slip tangential spring with history and a Coulomb cap,
-// and EDEM's constant directional torque rolling friction ("type A"). ROS-free.
+// Composable contact parts (LIGGGHTS pair styles, EDEM physics): a normal part (Hertz with
+// restitution damping, or JKR cohesion), Mindlin no-slip tangential spring with history and
+// a Coulomb cap, and EDEM's constant directional torque rolling friction ("type A").
+// ROS-free.
 //
 // Hertz:    F_n = 4/3 E* sqrt(R* d) d,  S_n = 2 E* sqrt(R* d)
-// Mindlin:  S_t = 8 G* sqrt(R* d), F_t = -S_t xi, |F_t| <= mu |F_n|
+// JKR (EDEM "Hertz-Mindlin with JKR cohesion", gamma = surface energy, J/m^2):
+//           F_n = 4 E* a^3 / (3 R*) - 4 sqrt(pi gamma E*) a^(3/2),
+//           d   = a^2 / R* - sqrt(4 pi gamma a / E*),
+//           the same curve on loading and unloading, attracting down to the gap
+//           d_c = -3/4 (4 pi^2 gamma^2 R* / E*^2)^(1/3) (the end of the stable branch);
+//           largest pull F = -3 pi gamma R*; at rest the overlap is d_0 with a_0^3 = 9 pi gamma
+//           R*^2 / E*. S_n = 2 E* a. Friction and rolling use the repulsive part
+//           4 E* a^3 / (3 R*) as the normal load. gamma = 0 is Hertz exactly.
+// Mindlin:  S_t = 8 G* a, F_t = -S_t xi, |F_t| <= mu N (N = |F_n| for Hertz)
 // Damping:  F_d = 2 sqrt(5/6) beta sqrt(S m*) v_rel (beta = ln e / sqrt(ln^2 e + pi^2) < 0)
-// Rolling:  M_r = -mu_r |F_n| R_i w_i / |w_i| on each particle (own radius and spin)
+// Rolling:  M_r = -mu_r N R_i w_i / |w_i| on each particle (own radius and spin)
 #pragma once
 
 #include "agri_machine_stack/dem/particles.hpp"
@@ -17,7 +26,7 @@ namespace dem {
 /// Geometry and kinematics of one contact, from particle i's side.
 struct ContactInput {
   Vec3 normal;         ///< unit, from j (or the wall) towards i
-  double overlap;      ///< > 0
+  double overlap;      ///< > 0 (JKR: > the cut-off gap d_c, which is < 0)
   double r_eff;        ///< R*
   double m_eff;        ///< m*
   Vec3 v_rel;          ///< velocity of i's contact point relative to j's
@@ -26,26 +35,41 @@ struct ContactInput {
 struct ContactForce {
   Vec3 force = Vec3::Zero();     ///< on i (normal + tangential); -force on j
   Vec3 tangential = Vec3::Zero();
-  double normal_magnitude = 0.0; ///< |F_n| elastic + damping
+  double normal_magnitude = 0.0; ///< F_n . normal, elastic + damping (< 0 when JKR pulls)
+  double normal_load = 0.0;      ///< N, the load friction and rolling resistance see (>= 0)
 };
 
 struct HertzNormal {
-  static Vec3 force(const PairParameters& p, const ContactInput& c, double& stiffness);
+  /// a = sqrt(R* d), the contact radius; returns the force and sets the stiffness S_n.
+  static Vec3 force(const PairParameters& p, const ContactInput& c, double a, double& stiffness);
+};
+
+struct JkrNormal {
+  /// Contact radius a on the stable branch for overlap d (> d_c), by Newton on a^(1/2).
+  static double contactRadius(const PairParameters& p, double r_eff, double overlap);
+  /// Elastic JKR force at contact radius a (positive pushes apart).
+  static double elasticForce(const PairParameters& p, double r_eff, double a);
+  /// Overlap at contact radius a.
+  static double overlapAt(const PairParameters& p, double r_eff, double a);
+  /// The cut-off overlap d_c (< 0): beyond this gap the pair does not interact.
+  static double cutoffOverlap(const PairParameters& p, double r_eff);
+  static Vec3 force(const PairParameters& p, const ContactInput& c, double a, double& stiffness);
 };
 
 struct MindlinTangential {
   /// Updates the history `xi` (tangential displacement, rotated into the current tangent
-  /// plane) by v_t dt and returns the capped tangential force.
-  static Vec3 force(const PairParameters& p, const ContactInput& c, double normal_force, double dt,
-                    Vec3& xi);
+  /// plane) by v_t dt and returns the capped tangential force. sqrt_sn_m = sqrt(S_n m*).
+  static Vec3 force(const PairParameters& p, const ContactInput& c, double a, double sqrt_sn_m,
+                    double normal_load, double dt, Vec3& xi);
 };
 
 struct ConstantTorqueRolling {
   /// Rolling resistance torque on a particle of radius r spinning at w.
-  static Vec3 torque(const PairParameters& p, double normal_force, double r, const Vec3& w);
+  static Vec3 torque(const PairParameters& p, double normal_load, double r, const Vec3& w);
 };
 
-/// Hertz-Mindlin (no slip) composed: normal, tangential.
+/// Hertz-Mindlin (no slip), or Hertz-Mindlin with JKR where the pair has a surface energy:
+/// normal then tangential.
 ContactForce hertzMindlin(const PairParameters& p, const ContactInput& c, double dt, Vec3& xi);
 
 /// Elastic energy stored in a Hertz contact: 8/15 E* sqrt(R*) d^(5/2).

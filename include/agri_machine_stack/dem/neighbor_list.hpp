@@ -1,6 +1,8 @@
 // Linked-cell neighbour search with a Verlet skin (LIGGGHTS neighbor + fix check/timestep):
-// pairs closer than r_i + r_j + skin are listed; the list is rebuilt when any particle has
-// moved more than half the skin since the last build. ROS-free.
+// pairs closer than r_i + r_j + range + skin are listed (range: how far beyond touching a
+// pair still interacts, the JKR cut-off gap; 0 otherwise); the list is rebuilt when any
+// particle has moved more than half the skin since the last build. Pairs are sorted by
+// (i, j), i < j. ROS-free.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +17,7 @@ namespace dem {
 class NeighborList {
  public:
   /// Throws DemError for a non-positive skin.
-  explicit NeighborList(double skin);
+  explicit NeighborList(double skin, double range = 0.0);
 
   bool needsRebuild(const Particles& p) const;
   void build(const Particles& p);
@@ -27,20 +29,28 @@ class NeighborList {
   /// history lives in a flat array beside the pairs instead of a hash map).
   Vec3& shear(size_t k) { return shear_[k]; }
   const std::vector<Vec3>& shears() const { return shear_; }
-  /// Pairs of particle i (indices into pairs(), ascending): pairOf()[pairStart()[i] ..
-  /// pairStart()[i + 1]).
-  const std::vector<uint32_t>& pairStart() const { return pair_start_; }
-  const std::vector<uint32_t>& pairOf() const { return pair_of_; }
+  /// Per pair: 1 while its history may be non-zero (so a pair apart costs one byte, not a
+  /// write of its history, per step). Set it when the history is written.
+  std::vector<uint8_t>& held() { return held_; }
+  /// First pair whose i is >= particle index `i` (pairs are sorted by i).
+  size_t firstPairOf(uint32_t i) const;
+  /// Particle indices grouped by cell (cells ordered with x slowest), from the last build.
+  const std::vector<uint32_t>& cellOrder() const { return cell_items_; }
+  /// Positions at the last build (for the displacement check).
+  const std::vector<double>& x0() const { return x0_; }
+  const std::vector<double>& y0() const { return y0_; }
+  const std::vector<double>& z0() const { return z0_; }
   /// Index of pair (i, j), i < j, or -1.
   long find(uint32_t i, uint32_t j) const;
   double skin() const { return skin_; }
+  double range() const { return range_; }
   long builds() const { return builds_; }
 
  private:
-  double skin_;
+  double skin_, range_;
   std::vector<std::pair<uint32_t, uint32_t>> pairs_;
   std::vector<Vec3> shear_;
-  std::vector<uint32_t> pair_start_, pair_of_;
+  std::vector<uint8_t> held_;
   std::vector<double> x0_, y0_, z0_;
   std::vector<uint32_t> cell_start_, cell_items_;
   long builds_ = 0;

@@ -109,17 +109,28 @@ class Simulation {
   const SimulationOptions& options() const { return opt_; }
 
  private:
-  void halfKick();
-  void drift();
+  /// First half kick and drift; returns the largest squared displacement since the last
+  /// neighbour build (huge when the list does not match the particles).
+  double kickDrift();
+  /// Second half kick; returns the first particle that blew up (NaN or too fast), or -1.
+  long finalKick();
   void computeForces(StepStats& s);
-  /// Writes pair k's force on i and torques on i and j into out (9 doubles; zeros when the
-  /// pair does not touch); returns 1 when it touches.
-  int pairForce(size_t k, double* out);
+  /// Force of pair k on i and the torques on i and j; false (and the history cleared) when
+  /// the pair does not interact.
+  bool pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj);
+  /// Gravity, then every pair force, of the particles of thread range t (see ForcePartition);
+  /// walls too when `walls`. Returns the contacts.
+  long forcesOfRange(int t, bool walls);
+  void preparePartition();
+  void prepareWallCandidates();
+  /// Range t's wall contacts (candidates only); returns the contacts.
+  long wallsOfRange(int t);
+  void makeNeighborList();
   void wallForce(uint32_t i, size_t w, StepStats& s);
   void bondForce(Bond& b);
   void toolForces(StepStats& s);
   void sizeHistory();
-  void checkBlowUp() const;
+  [[noreturn]] void reportBlowUp(size_t i) const;
 
   MaterialTable mat_;
   SimulationOptions opt_;
@@ -130,8 +141,29 @@ class Simulation {
   std::vector<std::shared_ptr<ToolMesh>> tools_;
   std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
   std::unique_ptr<NeighborList> nl_;
-  std::vector<double> pair_out_;  ///< 9 doubles per neighbour pair, this step
+  /// Pairs split for threads so that every particle sums its pair forces in ascending pair
+  /// order whatever the thread count: thread t owns particles [bound[t], bound[t+1]) and
+  /// the pairs whose i it owns; pairs whose j belongs to a later thread ("cross") are
+  /// computed first into slots, and j adds them before its own pairs (they come first in
+  /// its order), i when its turn comes. One thread: no cross pairs, no slots.
+  struct ForcePartition {
+    long built_for = -1;
+    int threads = 0;
+    std::vector<uint32_t> bound;
+    std::vector<size_t> block;                         ///< pair index bounds per thread
+    std::vector<uint32_t> cross;                       ///< cross pair indices, ascending
+    std::vector<size_t> cross_block;                   ///< bounds into cross per thread of i
+    std::vector<std::pair<uint32_t, uint32_t>> lower;  ///< (j, slot), per thread of j, by j then slot
+    std::vector<size_t> lower_block;
+    std::vector<double> out;                           ///< 9 doubles per cross slot
+    /// Walls a particle can reach before the next rebuild (it moves < skin / 2): (i, w) by i.
+    std::vector<std::pair<uint32_t, uint32_t>> walls;
+    std::vector<size_t> wall_block;
+    std::vector<double> wall_geometry;                 ///< the walls the list was made for
+  };
+  ForcePartition part_;
   std::vector<Vec3> wall_shear_;  ///< [particle * walls + wall]
+  std::vector<uint8_t> wall_held_;  ///< 1 while wall_shear_ may be non-zero
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
   double dt_ = 0.0, t_ = 0.0;
   long step_ = 0;

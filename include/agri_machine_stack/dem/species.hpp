@@ -27,6 +27,7 @@ struct Interaction {
   double restitution = 0.5;       ///< e
   double friction = 0.5;          ///< static friction mu_s
   double rolling_friction = 0.0;  ///< mu_r (constant directional torque)
+  double surface_energy = 0.0;    ///< JKR gamma (J/m^2); 0: plain Hertz normal force
 };
 
 /// Effective parameters of one species pair, precomputed (LIGGGHTS "mixing").
@@ -37,6 +38,8 @@ struct PairParameters {
   double friction = 0.0;
   double rolling_friction = 0.0;
   double restitution = 0.0;
+  double surface_energy = 0.0;   ///< JKR gamma (J/m^2), 0 for Hertz
+  double sqrt_st_over_sn = 0.0;  ///< sqrt(S_t / S_n) = sqrt(4 G* / E*) (tangential damping)
 };
 
 /// beta = ln e / sqrt(ln^2 e + pi^2); e = 1 gives 0 (no damping).
