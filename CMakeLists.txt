@@ -70,6 +70,7 @@ add_library(ams_core
   src/dem/parallel_bond.cpp
   src/dem/clump.cpp
   src/dem/tool_mesh.cpp
+  src/dem/urdf_tool.cpp
   src/dem/materials_yaml.cpp
   src/dem/soil_bin.cpp)
 target_include_directories(ams_core PUBLIC include)
@@ -105,7 +106,7 @@ endforeach()
 # ---- command line -------------------------------------------------------------------------
 add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
   src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp
-  src/cli/bag_command.cpp src/cli/dem_command.cpp)
+  src/cli/bag_command.cpp src/cli/dem_command.cpp src/cli/dem_rotor.cpp)
 target_include_directories(agri PRIVATE include)
 target_link_libraries(agri ams_core CLI11::CLI11 ${catkin_LIBRARIES})
 target_include_directories(agri SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -72,6 +72,19 @@ class Urdf:
             fh.write("\n".join(self.lines) + "\n")
 
 
+def rpy_of(x_axis, y_axis, z_axis):
+    """URDF roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll)) of the frame with these axes."""
+    r = [[x_axis[i], y_axis[i], z_axis[i]] for i in range(3)]  # columns are the axes
+    pitch = math.asin(max(-1.0, min(1.0, -r[2][0])))
+    if abs(math.cos(pitch)) > 1e-9:
+        roll = math.atan2(r[2][1], r[2][2])
+        yaw = math.atan2(r[1][0], r[0][0])
+    else:  # gimbal lock: put it all in yaw
+        roll = 0.0
+        yaw = math.atan2(-r[0][1], r[1][1])
+    return (roll, pitch, yaw)
+
+
 def box(x, y, z):
     return f'<box size="{xyz(x, y, z)}"/>'
 
@@ -112,11 +125,16 @@ def rotor(u, rid, parent, origin, axis, blades, hub_radius, hub_length, blade_ge
     w = [a[1] * ref[2] - a[2] * ref[1], a[2] * ref[0] - a[0] * ref[2],
          a[0] * ref[1] - a[1] * ref[0]]
     for k, (radius, phase, axial) in enumerate(blades):
-        p = [radius * (math.cos(phase) * ref[i] + math.sin(phase) * w[i]) + axial * a[i]
-             for i in range(3)]
+        radial = [math.cos(phase) * ref[i] + math.sin(phase) * w[i] for i in range(3)]
+        p = [radius * radial[i] + axial * a[i] for i in range(3)]
+        # Blade frame: x radially outward, z along the rotor axis, so that the blade's
+        # geometry (visual and collision, the DEM tool mesh) turns with its phase.
+        tangential = [a[1] * radial[2] - a[2] * radial[1], a[2] * radial[0] - a[0] * radial[2],
+                      a[0] * radial[1] - a[1] * radial[0]]
         name = f"blade_{rid}_{k}"
-        u.link(name, blade_geom, origin=blade_geom_origin, material="red")
-        u.joint(f"{name}_joint", "fixed", link, name, tuple(p))
+        u.link(name, blade_geom, origin=blade_geom_origin, material="red", collision=True)
+        u.joint(f"{name}_joint", "fixed", link, name, tuple(p),
+                rpy=rpy_of(radial, tangential, list(a)))
 
 
 # ----------------------------------------------------------------------------------------
@@ -158,7 +176,7 @@ def tractor():
 # CHOSEN: 8 rotors at 300 mm centres (strip edges at +/-1.175 m, inside the 2450 mm width,
 # leaving 50 mm of untilled soil between 250 mm strips); neighbours counter-rotate (axis
 # +z / -z: "opposed") and are 90 deg out of phase ("crossed") so their blades never meet.
-VRT = dict(radius=0.10, blades_per_disc=2, edge=0.23, thickness=0.02, n_rotors=8,
+VRT = dict(radius=0.10, blades_per_disc=2, edge=0.23, thickness=0.02, plate_width=0.06, n_rotors=8,
            spacing=0.30, hitch_ahead=0.60)
 
 
@@ -176,9 +194,11 @@ def vrt():
         axial = -c["edge"] * axis[2]
         blades = [(c["radius"], phase0 + k * math.pi, axial)
                   for k in range(c["blades_per_disc"])]
-        blade_geom = box(c["thickness"], 0.06, c["edge"])
+        # A plate 60 mm radially (CHOSEN) by 20 mm thick, its outer edge on the tip radius,
+        # running from the tip up the edge (blade z is the rotor axis, + or - world z).
+        blade_geom = box(c["plate_width"], c["thickness"], c["edge"])
         rotor(u, f"{j + 1}", "implement", (0, -y, c["edge"]), axis, blades, 0.03, 0.06,
-              blade_geom, blade_geom_origin=(0, 0, c["edge"] / 2))
+              blade_geom, blade_geom_origin=(-c["plate_width"] / 2, 0, axis[2] * c["edge"] / 2))
     u.write("vrt.urdf")
 
 

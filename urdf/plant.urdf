@@ -23,52 +23,64 @@
   <joint name="rotor_clear_1_joint" type="continuous"><parent link="implement"/><child link="rotor_clear_1"/><origin xyz="1.5 1.25 0.36" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_clear_1_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_0_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_0"/><origin xyz="0.36 -0.135 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_0_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_0"/><origin xyz="0.36 -0.135 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_clear_1_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_1_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_1_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_clear_1_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_2_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_2_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_clear_1_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_3_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_3_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_clear_1_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_4_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_4_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_clear_1_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_5_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_5"/><origin xyz="0 -0.045 0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_5_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_5"/><origin xyz="0 -0.045 0.36" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_clear_1_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_6_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_6_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_clear_1_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_7_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_7"/><origin xyz="-0.36 0.045 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_7_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_7"/><origin xyz="-0.36 0.045 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_clear_1_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_8_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_8_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_clear_1_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_9_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_9"/><origin xyz="0 0.135 -0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_9_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_9"/><origin xyz="0 0.135 -0.36" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_clear_1_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_10_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_10_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_clear_1_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_1_11_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_1_11_joint" type="fixed"><parent link="rotor_clear_1"/><child link="blade_clear_1_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="row_1_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
@@ -88,52 +100,64 @@
   <joint name="rotor_clear_2_joint" type="continuous"><parent link="implement"/><child link="rotor_clear_2"/><origin xyz="1.5 0.85 0.36" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_clear_2_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_0_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_0"/><origin xyz="0.36 -0.135 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_0_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_0"/><origin xyz="0.36 -0.135 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_clear_2_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_1_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_1_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_clear_2_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_2_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_2_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_clear_2_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_3_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_3_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_clear_2_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_4_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_4_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_clear_2_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_5_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_5"/><origin xyz="0 -0.045 0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_5_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_5"/><origin xyz="0 -0.045 0.36" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_clear_2_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_6_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_6_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_clear_2_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_7_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_7"/><origin xyz="-0.36 0.045 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_7_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_7"/><origin xyz="-0.36 0.045 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_clear_2_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_8_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_8_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_clear_2_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_9_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_9"/><origin xyz="0 0.135 -0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_9_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_9"/><origin xyz="0 0.135 -0.36" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_clear_2_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_10_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_10_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_clear_2_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_2_11_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_2_11_joint" type="fixed"><parent link="rotor_clear_2"/><child link="blade_clear_2_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="row_2_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
@@ -153,52 +177,64 @@
   <joint name="rotor_clear_3_joint" type="continuous"><parent link="implement"/><child link="rotor_clear_3"/><origin xyz="1.5 0.2 0.36" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_clear_3_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_0_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_0"/><origin xyz="0.36 -0.135 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_0_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_0"/><origin xyz="0.36 -0.135 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_clear_3_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_1_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_1_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_clear_3_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_2_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_2_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_clear_3_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_3_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_3_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_clear_3_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_4_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_4_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_clear_3_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_5_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_5"/><origin xyz="0 -0.045 0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_5_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_5"/><origin xyz="0 -0.045 0.36" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_clear_3_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_6_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_6_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_clear_3_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_7_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_7"/><origin xyz="-0.36 0.045 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_7_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_7"/><origin xyz="-0.36 0.045 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_clear_3_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_8_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_8_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_clear_3_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_9_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_9"/><origin xyz="0 0.135 -0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_9_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_9"/><origin xyz="0 0.135 -0.36" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_clear_3_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_10_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_10_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_clear_3_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_3_11_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_3_11_joint" type="fixed"><parent link="rotor_clear_3"/><child link="blade_clear_3_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="row_3_corn">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
@@ -218,52 +254,64 @@
   <joint name="rotor_clear_4_joint" type="continuous"><parent link="implement"/><child link="rotor_clear_4"/><origin xyz="1.5 -0.2 0.36" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_clear_4_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_0_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_0"/><origin xyz="0.36 -0.135 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_0_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_0"/><origin xyz="0.36 -0.135 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_clear_4_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_1_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_1_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_clear_4_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_2_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_2_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_clear_4_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_3_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_3_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_clear_4_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_4_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_4_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_clear_4_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_5_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_5"/><origin xyz="0 -0.045 0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_5_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_5"/><origin xyz="0 -0.045 0.36" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_clear_4_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_6_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_6_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_clear_4_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_7_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_7"/><origin xyz="-0.36 0.045 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_7_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_7"/><origin xyz="-0.36 0.045 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_clear_4_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_8_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_8_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_clear_4_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_9_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_9"/><origin xyz="0 0.135 -0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_9_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_9"/><origin xyz="0 0.135 -0.36" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_clear_4_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_10_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_10_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_clear_4_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_4_11_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_4_11_joint" type="fixed"><parent link="rotor_clear_4"/><child link="blade_clear_4_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="row_4_corn">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
@@ -283,52 +331,64 @@
   <joint name="rotor_clear_5_joint" type="continuous"><parent link="implement"/><child link="rotor_clear_5"/><origin xyz="1.5 -0.85 0.36" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_clear_5_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_0_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_0"/><origin xyz="0.36 -0.135 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_0_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_0"/><origin xyz="0.36 -0.135 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_clear_5_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_1_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_1_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_clear_5_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_2_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_2_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_clear_5_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_3_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_3_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_clear_5_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_4_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_4_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_clear_5_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_5_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_5"/><origin xyz="0 -0.045 0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_5_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_5"/><origin xyz="0 -0.045 0.36" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_clear_5_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_6_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_6_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_clear_5_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_7_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_7"/><origin xyz="-0.36 0.045 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_7_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_7"/><origin xyz="-0.36 0.045 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_clear_5_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_8_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_8_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_clear_5_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_9_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_9"/><origin xyz="0 0.135 -0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_9_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_9"/><origin xyz="0 0.135 -0.36" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_clear_5_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_10_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_10_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_clear_5_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_5_11_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_5_11_joint" type="fixed"><parent link="rotor_clear_5"/><child link="blade_clear_5_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="row_5_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>
@@ -348,52 +408,64 @@
   <joint name="rotor_clear_6_joint" type="continuous"><parent link="implement"/><child link="rotor_clear_6"/><origin xyz="1.5 -1.25 0.36" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_clear_6_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_0_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_0"/><origin xyz="0.36 -0.135 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_0_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_0"/><origin xyz="0.36 -0.135 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_clear_6_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_1_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_1_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_1"/><origin xyz="-0.18 -0.135 -0.311769145362" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_clear_6_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_2_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_2_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_2"/><origin xyz="-0.18 -0.135 0.311769145362" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_clear_6_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_3_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_3_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_3"/><origin xyz="0.311769145362 -0.045 -0.18" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_clear_6_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_4_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_4_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_4"/><origin xyz="-0.311769145362 -0.045 -0.18" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_clear_6_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_5_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_5"/><origin xyz="0 -0.045 0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_5_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_5"/><origin xyz="0 -0.045 0.36" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_clear_6_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_6_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_6_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_6"/><origin xyz="0.18 0.045 -0.311769145362" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_clear_6_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_7_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_7"/><origin xyz="-0.36 0.045 0" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_7_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_7"/><origin xyz="-0.36 0.045 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_clear_6_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_8_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_8_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_8"/><origin xyz="0.18 0.045 0.311769145362" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_clear_6_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_9_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_9"/><origin xyz="0 0.135 -0.36" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_9_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_9"/><origin xyz="0 0.135 -0.36" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_clear_6_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_10_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_10_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_10"/><origin xyz="-0.311769145362 0.135 0.18" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_clear_6_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.02 0.01 0.06"/></geometry></collision>
   </link>
-  <joint name="blade_clear_6_11_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="0 0 0"/></joint>
+  <joint name="blade_clear_6_11_joint" type="fixed"><parent link="rotor_clear_6"/><child link="blade_clear_6_11"/><origin xyz="0.311769145362 0.135 0.18" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="row_6_soybean">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.3 0.045 0.3"/></geometry><material name="green"/></visual>
   </link>

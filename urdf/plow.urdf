@@ -59,280 +59,348 @@
   <joint name="rotor_roll_left_joint" type="continuous"><parent link="implement"/><child link="rotor_roll_left"/><origin xyz="-0.3 0 0.245" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_roll_left_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_0_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_0"/><origin xyz="0.245 0.13 0" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_0_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_0"/><origin xyz="0.245 0.13 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_roll_left_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_1_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_1"/><origin xyz="-0.245 0.13 0" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_1_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_1"/><origin xyz="-0.245 0.13 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_roll_left_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_2_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_2"/><origin xyz="0.083794935115 0.2 -0.230224692093" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_2_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_2"/><origin xyz="0.083794935115 0.2 -0.230224692093" rpy="-1.570796326795 1.221730476396 0"/></joint>
   <link name="blade_roll_left_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_3_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_3"/><origin xyz="-0.083794935115 0.2 0.230224692093" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_3_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_3"/><origin xyz="-0.083794935115 0.2 0.230224692093" rpy="1.570796326795 -1.221730476396 -3.14159265359"/></joint>
   <link name="blade_roll_left_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_4_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_4"/><origin xyz="-0.187680888564 0.27 -0.157482964373" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_4_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_4"/><origin xyz="-0.187680888564 0.27 -0.157482964373" rpy="1.570796326795 0.698131700798 3.14159265359"/></joint>
   <link name="blade_roll_left_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_5_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_5"/><origin xyz="0.187680888564 0.27 0.157482964373" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_5_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_5"/><origin xyz="0.187680888564 0.27 0.157482964373" rpy="-1.570796326795 -0.698131700798 0"/></joint>
   <link name="blade_roll_left_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_6_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_6"/><origin xyz="-0.212176223927 0.34 0.1225" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_6_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_6"/><origin xyz="-0.212176223927 0.34 0.1225" rpy="1.570796326795 -0.523598775598 -3.14159265359"/></joint>
   <link name="blade_roll_left_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_7_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_7"/><origin xyz="0.212176223927 0.34 -0.1225" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_7_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_7"/><origin xyz="0.212176223927 0.34 -0.1225" rpy="-1.570796326795 0.523598775598 0"/></joint>
   <link name="blade_roll_left_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_8_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_8"/><origin xyz="0.042543803528 0.41 0.241277899488" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_8_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_8"/><origin xyz="0.042543803528 0.41 0.241277899488" rpy="-1.570796326795 -1.396263401595 0"/></joint>
   <link name="blade_roll_left_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_9_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_9"/><origin xyz="-0.042543803528 0.41 -0.241277899488" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_9_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_9"/><origin xyz="-0.042543803528 0.41 -0.241277899488" rpy="1.570796326795 1.396263401595 3.14159265359"/></joint>
   <link name="blade_roll_left_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_10_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_10"/><origin xyz="0.241277899488 0.48 0.042543803528" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_10_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_10"/><origin xyz="0.241277899488 0.48 0.042543803528" rpy="-1.570796326795 -0.174532925199 0"/></joint>
   <link name="blade_roll_left_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_11_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_11"/><origin xyz="-0.241277899488 0.48 -0.042543803528" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_11_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_11"/><origin xyz="-0.241277899488 0.48 -0.042543803528" rpy="1.570796326795 0.174532925199 3.14159265359"/></joint>
   <link name="blade_roll_left_12">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_12_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_12"/><origin xyz="0.1225 0.55 -0.212176223927" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_12_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_12"/><origin xyz="0.1225 0.55 -0.212176223927" rpy="-1.570796326795 1.047197551197 0"/></joint>
   <link name="blade_roll_left_13">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_13_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_13"/><origin xyz="-0.1225 0.55 0.212176223927" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_13_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_13"/><origin xyz="-0.1225 0.55 0.212176223927" rpy="1.570796326795 -1.047197551197 -3.14159265359"/></joint>
   <link name="blade_roll_left_14">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_14_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_14"/><origin xyz="-0.157482964373 0.62 -0.187680888564" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_14_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_14"/><origin xyz="-0.157482964373 0.62 -0.187680888564" rpy="1.570796326795 0.872664625997 3.14159265359"/></joint>
   <link name="blade_roll_left_15">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_15_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_15"/><origin xyz="0.157482964373 0.62 0.187680888564" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_15_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_15"/><origin xyz="0.157482964373 0.62 0.187680888564" rpy="-1.570796326795 -0.872664625997 0"/></joint>
   <link name="blade_roll_left_16">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_16_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_16"/><origin xyz="-0.230224692093 0.69 0.083794935115" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_16_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_16"/><origin xyz="-0.230224692093 0.69 0.083794935115" rpy="1.570796326795 -0.349065850399 -3.14159265359"/></joint>
   <link name="blade_roll_left_17">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_17_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_17"/><origin xyz="0.230224692093 0.69 -0.083794935115" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_17_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_17"/><origin xyz="0.230224692093 0.69 -0.083794935115" rpy="-1.570796326795 0.349065850399 0"/></joint>
   <link name="blade_roll_left_18">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_18_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_18"/><origin xyz="0 0.76 0.245" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_18_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_18"/><origin xyz="0 0.76 0.245" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_roll_left_19">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_19_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_19"/><origin xyz="0 0.76 -0.245" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_19_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_19"/><origin xyz="0 0.76 -0.245" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_roll_left_20">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_20_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_20"/><origin xyz="0.230224692093 0.83 0.083794935115" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_20_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_20"/><origin xyz="0.230224692093 0.83 0.083794935115" rpy="-1.570796326795 -0.349065850399 0"/></joint>
   <link name="blade_roll_left_21">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_21_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_21"/><origin xyz="-0.230224692093 0.83 -0.083794935115" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_21_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_21"/><origin xyz="-0.230224692093 0.83 -0.083794935115" rpy="1.570796326795 0.349065850399 3.14159265359"/></joint>
   <link name="blade_roll_left_22">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_22_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_22"/><origin xyz="0.157482964373 0.9 -0.187680888564" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_22_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_22"/><origin xyz="0.157482964373 0.9 -0.187680888564" rpy="-1.570796326795 0.872664625997 0"/></joint>
   <link name="blade_roll_left_23">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_23_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_23"/><origin xyz="-0.157482964373 0.9 0.187680888564" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_23_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_23"/><origin xyz="-0.157482964373 0.9 0.187680888564" rpy="1.570796326795 -0.872664625997 -3.14159265359"/></joint>
   <link name="blade_roll_left_24">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_24_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_24"/><origin xyz="-0.1225 0.97 -0.212176223927" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_24_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_24"/><origin xyz="-0.1225 0.97 -0.212176223927" rpy="1.570796326795 1.047197551197 3.14159265359"/></joint>
   <link name="blade_roll_left_25">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_25_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_25"/><origin xyz="0.1225 0.97 0.212176223927" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_25_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_25"/><origin xyz="0.1225 0.97 0.212176223927" rpy="-1.570796326795 -1.047197551197 0"/></joint>
   <link name="blade_roll_left_26">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_26_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_26"/><origin xyz="-0.241277899488 1.04 0.042543803528" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_26_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_26"/><origin xyz="-0.241277899488 1.04 0.042543803528" rpy="1.570796326795 -0.174532925199 -3.14159265359"/></joint>
   <link name="blade_roll_left_27">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_27_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_27"/><origin xyz="0.241277899488 1.04 -0.042543803528" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_27_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_27"/><origin xyz="0.241277899488 1.04 -0.042543803528" rpy="-1.570796326795 0.174532925199 0"/></joint>
   <link name="blade_roll_left_28">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_28_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_28"/><origin xyz="-0.042543803528 1.11 0.241277899488" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_28_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_28"/><origin xyz="-0.042543803528 1.11 0.241277899488" rpy="1.570796326795 -1.396263401595 -3.14159265359"/></joint>
   <link name="blade_roll_left_29">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_29_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_29"/><origin xyz="0.042543803528 1.11 -0.241277899488" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_29_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_29"/><origin xyz="0.042543803528 1.11 -0.241277899488" rpy="-1.570796326795 1.396263401595 0"/></joint>
   <link name="blade_roll_left_30">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_30_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_30"/><origin xyz="0.212176223927 1.18 0.1225" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_30_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_30"/><origin xyz="0.212176223927 1.18 0.1225" rpy="-1.570796326795 -0.523598775598 0"/></joint>
   <link name="blade_roll_left_31">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_31_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_31"/><origin xyz="-0.212176223927 1.18 -0.1225" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_31_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_31"/><origin xyz="-0.212176223927 1.18 -0.1225" rpy="1.570796326795 0.523598775598 3.14159265359"/></joint>
   <link name="blade_roll_left_32">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_32_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_32"/><origin xyz="0.187680888564 1.25 -0.157482964373" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_32_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_32"/><origin xyz="0.187680888564 1.25 -0.157482964373" rpy="-1.570796326795 0.698131700798 0"/></joint>
   <link name="blade_roll_left_33">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_left_33_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_33"/><origin xyz="-0.187680888564 1.25 0.157482964373" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_left_33_joint" type="fixed"><parent link="rotor_roll_left"/><child link="blade_roll_left_33"/><origin xyz="-0.187680888564 1.25 0.157482964373" rpy="1.570796326795 -0.698131700798 -3.14159265359"/></joint>
   <link name="rotor_roll_right">
     <visual><origin xyz="0 0 0" rpy="1.570796326795 0 0"/><geometry><cylinder radius="0.06" length="1.15"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_roll_right_joint" type="continuous"><parent link="implement"/><child link="rotor_roll_right"/><origin xyz="-0.3 0 0.245" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_roll_right_0">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_0_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_0"/><origin xyz="0.243657864365 -0.13 -0.025609473501" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_0_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_0"/><origin xyz="0.243657864365 -0.13 -0.025609473501" rpy="-1.570796326795 0.10471975512 0"/></joint>
   <link name="blade_roll_right_1">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_1_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_1"/><origin xyz="-0.243657864365 -0.13 0.025609473501" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_1_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_1"/><origin xyz="-0.243657864365 -0.13 0.025609473501" rpy="1.570796326795 -0.10471975512 -3.14159265359"/></joint>
   <link name="blade_roll_right_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_2_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_2"/><origin xyz="0.059270864422 -0.2 -0.237722452938" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_2_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_2"/><origin xyz="0.059270864422 -0.2 -0.237722452938" rpy="-1.570796326795 1.326450231516 0"/></joint>
   <link name="blade_roll_right_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_3_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_3"/><origin xyz="-0.059270864422 -0.2 0.237722452938" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_3_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_3"/><origin xyz="-0.059270864422 -0.2 0.237722452938" rpy="1.570796326795 -1.326450231516 -3.14159265359"/></joint>
   <link name="blade_roll_right_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_4_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_4"/><origin xyz="-0.203114205276 -0.27 -0.13700226135" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_4_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_4"/><origin xyz="-0.203114205276 -0.27 -0.13700226135" rpy="1.570796326795 0.593411945678 3.14159265359"/></joint>
   <link name="blade_roll_right_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_5_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_5"/><origin xyz="0.203114205276 -0.27 0.13700226135" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_5_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_5"/><origin xyz="0.203114205276 -0.27 0.13700226135" rpy="-1.570796326795 -0.593411945678 0"/></joint>
   <link name="blade_roll_right_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_6_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_6"/><origin xyz="-0.198209163622 -0.34 0.144007386812" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_6_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_6"/><origin xyz="-0.198209163622 -0.34 0.144007386812" rpy="1.570796326795 -0.628318530718 -3.14159265359"/></joint>
   <link name="blade_roll_right_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_7_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_7"/><origin xyz="0.198209163622 -0.34 -0.144007386812" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_7_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_7"/><origin xyz="0.198209163622 -0.34 -0.144007386812" rpy="-1.570796326795 0.628318530718 0"/></joint>
   <link name="blade_roll_right_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_8_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_8"/><origin xyz="0.067531152175 -0.41 0.235509115505" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_8_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_8"/><origin xyz="0.067531152175 -0.41 0.235509115505" rpy="-1.570796326795 -1.291543646476 0"/></joint>
   <link name="blade_roll_right_9">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_9_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_9"/><origin xyz="-0.067531152175 -0.41 -0.235509115505" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_9_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_9"/><origin xyz="-0.067531152175 -0.41 -0.235509115505" rpy="1.570796326795 1.291543646476 3.14159265359"/></joint>
   <link name="blade_roll_right_10">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_10_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_10"/><origin xyz="0.244403192314 -0.48 0.017090336067" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_10_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_10"/><origin xyz="0.244403192314 -0.48 0.017090336067" rpy="-1.570796326795 -0.06981317008 0"/></joint>
   <link name="blade_roll_right_11">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_11_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_11"/><origin xyz="-0.244403192314 -0.48 -0.017090336067" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_11_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_11"/><origin xyz="-0.244403192314 -0.48 -0.017090336067" rpy="1.570796326795 0.06981317008 3.14159265359"/></joint>
   <link name="blade_roll_right_12">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_12_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_12"/><origin xyz="0.099650477554 -0.55 -0.223818637122" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_12_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_12"/><origin xyz="0.099650477554 -0.55 -0.223818637122" rpy="-1.570796326795 1.151917306316 0"/></joint>
   <link name="blade_roll_right_13">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_13_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_13"/><origin xyz="-0.099650477554 -0.55 0.223818637122" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_13_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_13"/><origin xyz="-0.099650477554 -0.55 0.223818637122" rpy="1.570796326795 -1.151917306316 -3.14159265359"/></joint>
   <link name="blade_roll_right_14">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_14_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_14"/><origin xyz="-0.176238251083 -0.62 -0.170191300762" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_14_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_14"/><origin xyz="-0.176238251083 -0.62 -0.170191300762" rpy="1.570796326795 0.767944870878 3.14159265359"/></joint>
   <link name="blade_roll_right_15">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_15_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_15"/><origin xyz="0.176238251083 -0.62 0.170191300762" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_15_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_15"/><origin xyz="0.176238251083 -0.62 0.170191300762" rpy="-1.570796326795 -0.767944870878 0"/></joint>
   <link name="blade_roll_right_16">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_16_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_16"/><origin xyz="-0.220204541343 -0.69 0.107400930963" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_16_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_16"/><origin xyz="-0.220204541343 -0.69 0.107400930963" rpy="1.570796326795 -0.453785605519 -3.14159265359"/></joint>
   <link name="blade_roll_right_17">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_17_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_17"/><origin xyz="0.220204541343 -0.69 -0.107400930963" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_17_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_17"/><origin xyz="0.220204541343 -0.69 -0.107400930963" rpy="-1.570796326795 0.453785605519 0"/></joint>
   <link name="blade_roll_right_18">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_18_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_18"/><origin xyz="0.025609473501 -0.76 0.243657864365" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_18_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_18"/><origin xyz="0.025609473501 -0.76 0.243657864365" rpy="-1.570796326795 -1.466076571675 0"/></joint>
   <link name="blade_roll_right_19">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_19_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_19"/><origin xyz="-0.025609473501 -0.76 -0.243657864365" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_19_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_19"/><origin xyz="-0.025609473501 -0.76 -0.243657864365" rpy="1.570796326795 1.466076571675 3.14159265359"/></joint>
   <link name="blade_roll_right_20">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_20_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_20"/><origin xyz="0.237722452938 -0.83 0.059270864422" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_20_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_20"/><origin xyz="0.237722452938 -0.83 0.059270864422" rpy="-1.570796326795 -0.244346095279 0"/></joint>
   <link name="blade_roll_right_21">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_21_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_21"/><origin xyz="-0.237722452938 -0.83 -0.059270864422" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_21_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_21"/><origin xyz="-0.237722452938 -0.83 -0.059270864422" rpy="1.570796326795 0.244346095279 3.14159265359"/></joint>
   <link name="blade_roll_right_22">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_22_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_22"/><origin xyz="0.13700226135 -0.9 -0.203114205276" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_22_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_22"/><origin xyz="0.13700226135 -0.9 -0.203114205276" rpy="-1.570796326795 0.977384381117 0"/></joint>
   <link name="blade_roll_right_23">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_23_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_23"/><origin xyz="-0.13700226135 -0.9 0.203114205276" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_23_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_23"/><origin xyz="-0.13700226135 -0.9 0.203114205276" rpy="1.570796326795 -0.977384381117 -3.14159265359"/></joint>
   <link name="blade_roll_right_24">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_24_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_24"/><origin xyz="-0.144007386812 -0.97 -0.198209163622" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_24_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_24"/><origin xyz="-0.144007386812 -0.97 -0.198209163622" rpy="1.570796326795 0.942477796077 3.14159265359"/></joint>
   <link name="blade_roll_right_25">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_25_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_25"/><origin xyz="0.144007386812 -0.97 0.198209163622" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_25_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_25"/><origin xyz="0.144007386812 -0.97 0.198209163622" rpy="-1.570796326795 -0.942477796077 0"/></joint>
   <link name="blade_roll_right_26">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_26_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_26"/><origin xyz="-0.235509115505 -1.04 0.067531152175" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_26_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_26"/><origin xyz="-0.235509115505 -1.04 0.067531152175" rpy="1.570796326795 -0.279252680319 -3.14159265359"/></joint>
   <link name="blade_roll_right_27">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_27_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_27"/><origin xyz="0.235509115505 -1.04 -0.067531152175" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_27_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_27"/><origin xyz="0.235509115505 -1.04 -0.067531152175" rpy="-1.570796326795 0.279252680319 0"/></joint>
   <link name="blade_roll_right_28">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_28_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_28"/><origin xyz="-0.017090336067 -1.11 0.244403192314" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_28_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_28"/><origin xyz="-0.017090336067 -1.11 0.244403192314" rpy="1.570796326795 -1.500983156715 -3.14159265359"/></joint>
   <link name="blade_roll_right_29">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_29_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_29"/><origin xyz="0.017090336067 -1.11 -0.244403192314" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_29_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_29"/><origin xyz="0.017090336067 -1.11 -0.244403192314" rpy="-1.570796326795 1.500983156715 0"/></joint>
   <link name="blade_roll_right_30">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_30_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_30"/><origin xyz="0.223818637122 -1.18 0.099650477554" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_30_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_30"/><origin xyz="0.223818637122 -1.18 0.099650477554" rpy="-1.570796326795 -0.418879020479 0"/></joint>
   <link name="blade_roll_right_31">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_31_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_31"/><origin xyz="-0.223818637122 -1.18 -0.099650477554" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_31_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_31"/><origin xyz="-0.223818637122 -1.18 -0.099650477554" rpy="1.570796326795 0.418879020479 3.14159265359"/></joint>
   <link name="blade_roll_right_32">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_32_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_32"/><origin xyz="0.170191300762 -1.25 -0.176238251083" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_32_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_32"/><origin xyz="0.170191300762 -1.25 -0.176238251083" rpy="-1.570796326795 0.802851455917 0"/></joint>
   <link name="blade_roll_right_33">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.05 0.012 0.03"/></geometry></collision>
   </link>
-  <joint name="blade_roll_right_33_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_33"/><origin xyz="-0.170191300762 -1.25 0.176238251083" rpy="0 0 0"/></joint>
+  <joint name="blade_roll_right_33_joint" type="fixed"><parent link="rotor_roll_right"/><child link="blade_roll_right_33"/><origin xyz="-0.170191300762 -1.25 0.176238251083" rpy="1.570796326795 -0.802851455917 -3.14159265359"/></joint>
   <link name="press_roll">
     <visual><origin xyz="0 0 0" rpy="1.570796326795 0 0"/><geometry><cylinder radius="0.2" length="2.4"/></geometry><material name="steel"/></visual>
     <collision><origin xyz="0 0 0" rpy="1.570796326795 0 0"/><geometry><cylinder radius="0.2" length="2.4"/></geometry></collision>

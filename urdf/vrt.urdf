@@ -22,95 +22,111 @@
   </link>
   <joint name="rotor_1_joint" type="continuous"><parent link="implement"/><child link="rotor_1"/><origin xyz="0 1.05 0.23" rpy="0 0 0"/><axis xyz="0 0 1"/></joint>
   <link name="blade_1_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
   <joint name="blade_1_0_joint" type="fixed"><parent link="rotor_1"/><child link="blade_1_0"/><origin xyz="0.1 0 -0.23" rpy="0 0 0"/></joint>
   <link name="blade_1_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_1_1_joint" type="fixed"><parent link="rotor_1"/><child link="blade_1_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_1_1_joint" type="fixed"><parent link="rotor_1"/><child link="blade_1_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 3.14159265359"/></joint>
   <link name="rotor_2">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_2_joint" type="continuous"><parent link="implement"/><child link="rotor_2"/><origin xyz="0 0.75 0.23" rpy="0 0 0"/><axis xyz="0 0 -1"/></joint>
   <link name="blade_2_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_2_0_joint" type="fixed"><parent link="rotor_2"/><child link="blade_2_0"/><origin xyz="0 -0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_2_0_joint" type="fixed"><parent link="rotor_2"/><child link="blade_2_0"/><origin xyz="0 -0.1 -0.23" rpy="-3.14159265359 0 -1.570796326795"/></joint>
   <link name="blade_2_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_2_1_joint" type="fixed"><parent link="rotor_2"/><child link="blade_2_1"/><origin xyz="0 0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_2_1_joint" type="fixed"><parent link="rotor_2"/><child link="blade_2_1"/><origin xyz="0 0.1 -0.23" rpy="3.14159265359 0 1.570796326795"/></joint>
   <link name="rotor_3">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_3_joint" type="continuous"><parent link="implement"/><child link="rotor_3"/><origin xyz="0 0.45 0.23" rpy="0 0 0"/><axis xyz="0 0 1"/></joint>
   <link name="blade_3_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
   <joint name="blade_3_0_joint" type="fixed"><parent link="rotor_3"/><child link="blade_3_0"/><origin xyz="0.1 0 -0.23" rpy="0 0 0"/></joint>
   <link name="blade_3_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_3_1_joint" type="fixed"><parent link="rotor_3"/><child link="blade_3_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_3_1_joint" type="fixed"><parent link="rotor_3"/><child link="blade_3_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 3.14159265359"/></joint>
   <link name="rotor_4">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_4_joint" type="continuous"><parent link="implement"/><child link="rotor_4"/><origin xyz="0 0.15 0.23" rpy="0 0 0"/><axis xyz="0 0 -1"/></joint>
   <link name="blade_4_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_4_0_joint" type="fixed"><parent link="rotor_4"/><child link="blade_4_0"/><origin xyz="0 -0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_4_0_joint" type="fixed"><parent link="rotor_4"/><child link="blade_4_0"/><origin xyz="0 -0.1 -0.23" rpy="-3.14159265359 0 -1.570796326795"/></joint>
   <link name="blade_4_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_4_1_joint" type="fixed"><parent link="rotor_4"/><child link="blade_4_1"/><origin xyz="0 0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_4_1_joint" type="fixed"><parent link="rotor_4"/><child link="blade_4_1"/><origin xyz="0 0.1 -0.23" rpy="3.14159265359 0 1.570796326795"/></joint>
   <link name="rotor_5">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_5_joint" type="continuous"><parent link="implement"/><child link="rotor_5"/><origin xyz="0 -0.15 0.23" rpy="0 0 0"/><axis xyz="0 0 1"/></joint>
   <link name="blade_5_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
   <joint name="blade_5_0_joint" type="fixed"><parent link="rotor_5"/><child link="blade_5_0"/><origin xyz="0.1 0 -0.23" rpy="0 0 0"/></joint>
   <link name="blade_5_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_5_1_joint" type="fixed"><parent link="rotor_5"/><child link="blade_5_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_5_1_joint" type="fixed"><parent link="rotor_5"/><child link="blade_5_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 3.14159265359"/></joint>
   <link name="rotor_6">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_6_joint" type="continuous"><parent link="implement"/><child link="rotor_6"/><origin xyz="0 -0.45 0.23" rpy="0 0 0"/><axis xyz="0 0 -1"/></joint>
   <link name="blade_6_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_6_0_joint" type="fixed"><parent link="rotor_6"/><child link="blade_6_0"/><origin xyz="0 -0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_6_0_joint" type="fixed"><parent link="rotor_6"/><child link="blade_6_0"/><origin xyz="0 -0.1 -0.23" rpy="-3.14159265359 0 -1.570796326795"/></joint>
   <link name="blade_6_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_6_1_joint" type="fixed"><parent link="rotor_6"/><child link="blade_6_1"/><origin xyz="0 0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_6_1_joint" type="fixed"><parent link="rotor_6"/><child link="blade_6_1"/><origin xyz="0 0.1 -0.23" rpy="3.14159265359 0 1.570796326795"/></joint>
   <link name="rotor_7">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_7_joint" type="continuous"><parent link="implement"/><child link="rotor_7"/><origin xyz="0 -0.75 0.23" rpy="0 0 0"/><axis xyz="0 0 1"/></joint>
   <link name="blade_7_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
   <joint name="blade_7_0_joint" type="fixed"><parent link="rotor_7"/><child link="blade_7_0"/><origin xyz="0.1 0 -0.23" rpy="0 0 0"/></joint>
   <link name="blade_7_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_7_1_joint" type="fixed"><parent link="rotor_7"/><child link="blade_7_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_7_1_joint" type="fixed"><parent link="rotor_7"/><child link="blade_7_1"/><origin xyz="-0.1 0 -0.23" rpy="0 0 3.14159265359"/></joint>
   <link name="rotor_8">
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.03" length="0.06"/></geometry><material name="steel"/></visual>
   </link>
   <joint name="rotor_8_joint" type="continuous"><parent link="implement"/><child link="rotor_8"/><origin xyz="0 -1.05 0.23" rpy="0 0 0"/><axis xyz="0 0 -1"/></joint>
   <link name="blade_8_0">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_8_0_joint" type="fixed"><parent link="rotor_8"/><child link="blade_8_0"/><origin xyz="0 -0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_8_0_joint" type="fixed"><parent link="rotor_8"/><child link="blade_8_0"/><origin xyz="0 -0.1 -0.23" rpy="-3.14159265359 0 -1.570796326795"/></joint>
   <link name="blade_8_1">
-    <visual><origin xyz="0 0 0.115" rpy="0 0 0"/><geometry><box size="0.02 0.06 0.23"/></geometry><material name="red"/></visual>
+    <visual><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.03 0 -0.115" rpy="0 0 0"/><geometry><box size="0.06 0.02 0.23"/></geometry></collision>
   </link>
-  <joint name="blade_8_1_joint" type="fixed"><parent link="rotor_8"/><child link="blade_8_1"/><origin xyz="0 0.1 -0.23" rpy="0 0 0"/></joint>
+  <joint name="blade_8_1_joint" type="fixed"><parent link="rotor_8"/><child link="blade_8_1"/><origin xyz="0 0.1 -0.23" rpy="3.14159265359 0 1.570796326795"/></joint>
 </robot>

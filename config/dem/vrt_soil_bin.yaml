@@ -22,11 +22,10 @@ straw:
   lengths: [0.05]               # m, default [0.05, 0.10, 0.15]: cycled
   diameter: 0.008               # m, default 0.008
 tool:
-  radius: 0.10                  # m, default 0.10: tip radius R
-  blades: 2                     # default 2: opposed blades
-  blade_height: 0.23            # m, default 0.23: working edge
-  blade_thickness: 0.02         # m, default 0.02
-  blade_width: 0.06             # m, default 0.06: radial width of the plate
+  urdf: ../../urdf/vrt.urdf     # implement URDF, relative to this file: blades, tip radius and phases come from its collision geometry
+  rotor: rotor_1                # rotor link of that URDF, default rotor_1 (two opposed 230 mm plates, R = 0.10 m)
+  # Without urdf, typed-in plates for experiments: radius (m, 0.10), blades (2), blade_height
+  # (m, 0.23), blade_thickness (m, 0.02), blade_width (m, 0.06, radial); with urdf they are refused.
   rpm: 281.5                    # r/min, default 240
   speed: 1.09                   # m/s, default 1.2
   depth: 0.05                   # m, default 0.15: below the mean surface

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agri_machine_stack/cli/commands.hpp"
+#include "agri_machine_stack/cli/dem_rotor.hpp"
 #include "agri_machine_stack/dem/checkpoint.hpp"
 #include "agri_machine_stack/dem/materials_yaml.hpp"
 #include "agri_machine_stack/dem/soil_bin.hpp"
@@ -39,23 +40,6 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
     throw dem::DemError(file + ": " + where + "." + key + " must be a number");
   }
 }
-
-struct Rotor {
-  std::vector<std::shared_ptr<dem::ToolMesh>> blades;
-  double radius = 0.1, omega = 0.0, speed = 0.0, x0 = 0.0, y = 0.0, z_bottom = 0.0, height = 0.23;
-  void place(double t) {
-    const double a0 = omega * t;
-    for (size_t k = 0; k < blades.size(); ++k) {
-      const double a = a0 + 2 * M_PI * k / blades.size();
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.linear() = Eigen::AngleAxisd(a, dem::Vec3::UnitZ()).toRotationMatrix();
-      const dem::Vec3 axis(x0 + speed * t, y, z_bottom + 0.5 * height);
-      pose.translation() = axis;
-      blades[k]->setMotion(pose, dem::Vec3(speed, 0, 0), dem::Vec3(0, 0, omega));
-      blades[k]->setAxis(axis, dem::Vec3::UnitZ());
-    }
-  }
-};
 
 void writeHeightmap(const dem::Heightmap& h, const std::string& path) {
   std::ofstream f(path);
@@ -136,20 +120,11 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   const YAML::Node st = sc["settle"];
   const YAML::Node tl = sc["tool"];
   const YAML::Node sw = sc["straw"];
-  Rotor rotor;
-  rotor.radius = num(tl, "radius", 0.10, file, "tool");
-  const int nblades = static_cast<int>(num(tl, "blades", 2, file, "tool"));
-  rotor.height = num(tl, "blade_height", 0.23, file, "tool");
-  const double thick = num(tl, "blade_thickness", 0.02, file, "tool");
-  const double bw = num(tl, "blade_width", 0.06, file, "tool");
-  rotor.omega = num(tl, "rpm", 240.0, file, "tool") * M_PI / 30.0;
-  rotor.speed = num(tl, "speed", 1.2, file, "tool");
+  DemRotor rotor = makeDemRotor(tl, file, folderOf(file), bed.width, tool);
   const double depth = num(tl, "depth", 0.15, file, "tool");
-  rotor.x0 = num(tl, "start_x", 0.0, file, "tool");
-  rotor.y = num(tl, "y", 0.5 * bed.width, file, "tool");
   const double distance = num(sc["run"], "distance", 0.3, file, "run");
   const double strip = num(sc["run"], "strip_width", 0.25, file, "run");
-  if (nblades < 1 || !(rotor.radius > 0) || !(distance > 0)) throw dem::DemError(file + ": tool blades >= 1, radius and run.distance > 0");
+  if (!(distance > 0)) throw dem::DemError(file + ": run.distance must be > 0 m");
 
   double settle_time = 0.0;
   size_t n_straw = 0;
@@ -202,12 +177,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
 
   // The rotor: blades are boxes whose outer edge lies at the tip radius.
   rotor.z_bottom = mean_surface - depth;
-  for (int k = 0; k < nblades; ++k) {
-    std::vector<dem::Triangle> tris = dem::boxMesh(dem::Vec3(bw, thick, rotor.height));
-    for (auto& t : tris) for (dem::Vec3* v : {&t.a, &t.b, &t.c}) v->x() += rotor.radius - 0.5 * bw;
-    rotor.blades.push_back(std::make_shared<dem::ToolMesh>("blade_" + std::to_string(k), tris, tool));
-    sim.addTool(rotor.blades.back());
-  }
+  sim.addTool(rotor.mesh);
   const double t_pass0 = sim.time();
   rotor.place(0.0);
   sim.initialise();
@@ -232,11 +202,9 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
     if (pass_steps % sample_every == 0) {
       dem::Vec3 f = dem::Vec3::Zero();
       double tq = 0, pw = 0;
-      for (const auto& bl : rotor.blades) {
-        f += bl->force;
-        tq += bl->axisTorque();
-        pw += bl->power();
-      }
+      f = rotor.mesh->force;
+      tq = rotor.mesh->axisTorque();
+      pw = rotor.mesh->power();
       tcsv << sim.time() - t_pass0 << "," << f.x() << "," << f.y() << "," << f.z() << "," << tq << "," << pw << "\n";
       torque_sum += tq;
       power_sum += pw;
@@ -306,6 +274,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   j["scenario"] = file;
   j["n_particles"] = sim.particles().size();
   j["n_straw"] = n_straw;
+  j["tool"] = rotor.source;
   j["dt"] = sim.dt();
   j["simulated_s"] = sim.time();
   j["pass_s"] = sim.time() - t_pass0;

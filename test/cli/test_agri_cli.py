@@ -312,6 +312,31 @@ class DemCli(Base):
         self.fails_with(["dem", "run", worse], "/nonexistent/m.yaml")
         num = self.path("num.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbed: {{length: wide}}\n")
         self.fails_with(["dem", "run", num], "bed.length must be a number")
+        # A tool from the URDF must not also be typed in; a rotor the URDF lacks is named.
+        out = os.path.join(self.tmp, "u")
+        with open(self.scenario(out)) as f:
+            base = f.read()
+        typed = base.replace("tool: {radius: 0.05,", f"tool: {{urdf: {SRC}/urdf/vrt.urdf, radius: 0.05,")
+        self.fails_with(["dem", "run", self.path("typed.yaml", typed)], "tool.radius is given by the URDF")
+        tool = "tool: {urdf: %s/urdf/vrt.urdf, rotor: rotor_99, rpm: 281.5, speed: 1.09, depth: 0.02}" % SRC
+        lines = [tool if ln.startswith("tool:") else ln for ln in base.splitlines()]
+        self.fails_with(["dem", "run", self.path("r99.yaml", "\n".join(lines))], "rotor_99")
+
+    def test_tool_from_the_urdf(self):
+        # The VRT rotor from urdf/vrt.urdf (R = 0.10 m, two 230 mm plates) in a tiny bin: its
+        # blades meet the soil and the summary names where they came from.
+        out = os.path.join(self.tmp, "urdf")
+        tool = ("tool: {urdf: %s/urdf/vrt.urdf, rotor: rotor_1, rpm: 281.5, speed: 1.09, depth: 0.02, "
+                "start_x: -0.11, y: 0.06}" % SRC)
+        with open(self.scenario(out)) as f:
+            lines = [tool if ln.startswith("tool:") else ln for ln in f.read().splitlines()]
+        lines = [ln.replace("distance: 0.2", "distance: 0.25") for ln in lines]
+        j = json.loads(agri("dem", "run", self.path("urdf.yaml", "\n".join(lines))).stdout)
+        self.assertIn("vrt.urdf rotor_1 (2 blades)", j["tool"])
+        self.assertTrue(math.isfinite(j["mean_power_w"]))
+        with open(os.path.join(out, "tool.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertTrue(any(abs(float(r["axis_torque_nm"])) > 0 for r in rows))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,34 @@
+// The rotor `agri dem run` drives through the bin: its blades as one kinematic tool, either
+// from the implement URDF's collision geometry (tool.urdf + tool.rotor: radius, blades and
+// phases come from the URDF, nothing is typed twice) or, for experiments, typed-in plates.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+
+#include "agri_machine_stack/dem/simulation.hpp"
+
+namespace agri_machine_stack {
+namespace cli {
+
+struct DemRotor {
+  std::shared_ptr<dem::ToolMesh> mesh;  ///< every blade, in the rotor frame
+  dem::Vec3 axis = dem::Vec3::UnitZ();  ///< rotor axis in the rotor frame (URDF <axis>)
+  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< rotor frame in the bin
+  double radius = 0.1;   ///< tip radius (m)
+  double bottom = 0.0;   ///< lowest mesh point in the rotor frame's vertical (m)
+  double omega = 0.0, speed = 0.0, x0 = 0.0, y = 0.0, z_bottom = 0.0;
+  std::string source;    ///< where the blades came from, for the summary
+  /// Pose and twist at time t of the pass: the axis at (x0 + speed t, y), the blades'
+  /// lowest point at z_bottom, turned omega t about the axis.
+  void place(double t) const;
+};
+
+/// Reads the scenario's `tool` map; `file` names errors, `folder` resolves tool.urdf.
+DemRotor makeDemRotor(const YAML::Node& tool, const std::string& file, const std::string& folder,
+                      double bed_width, int tool_species);
+
+}  // namespace cli
+}  // namespace agri_machine_stack
