@@ -135,15 +135,18 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   // Tracer sublayers of the settled tilled layer (PLOW eq 15): 0 = the top third.
   std::vector<int> tracer(sim.particles().size(), -1);
   double tilled_top = 0.0, tilled_bottom = 1e9;
-  for (size_t i = info.first; i < info.first + info.count; ++i) {
-    if (sim.particles().species[i] != tilled) continue;
+  // Particles are found by id: the engine sorts its arrays by cell now and then.
+  const auto& pid = sim.particles().id;
+  auto inBed = [&](size_t i) { return pid[i] >= info.first && pid[i] < info.first + info.count; };
+  for (size_t i = 0; i < sim.particles().size(); ++i) {
+    if (!inBed(i) || sim.particles().species[i] != tilled) continue;
     tilled_top = std::max(tilled_top, sim.particles().z[i]);
     tilled_bottom = std::min(tilled_bottom, sim.particles().z[i]);
   }
-  for (size_t i = info.first; i < info.first + info.count; ++i) {
-    if (sim.particles().species[i] != tilled) continue;
+  for (size_t i = 0; i < sim.particles().size(); ++i) {
+    if (!inBed(i) || sim.particles().species[i] != tilled) continue;
     const double f = (tilled_top - sim.particles().z[i]) / std::max(1e-9, tilled_top - tilled_bottom);
-    tracer[i] = std::min(2, static_cast<int>(3.0 * f));
+    tracer[pid[i]] = std::min(2, static_cast<int>(3.0 * f));
   }
   if (sw) {
     dem::StrawSpec ss;
@@ -157,7 +160,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
     sim.initialise();
     settle_time += dem::settle(sim, num(st, "ke_per_particle", 1e-8, file, "settle"), num(st, "straw_time", 0.15, file, "settle"));
   }
-  for (size_t i = info.first; i < info.first + info.count; ++i) surface = std::max(surface, sim.particles().z[i] + sim.particles().radius[i]);
+  for (size_t i = 0; i < sim.particles().size(); ++i) if (inBed(i)) surface = std::max(surface, sim.particles().z[i] + sim.particles().radius[i]);
   const double mean_surface = [&]() {
     const auto h = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan});
     double s = 0; int n = 0;
@@ -253,8 +256,8 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   nlohmann::json burial = nlohmann::json::array();
   for (const auto& bx_ : boxes) {
     double bottom = 0.0, total = 0.0;
-    for (size_t i = 0; i < tracer.size(); ++i) {
-      if (tracer[i] != 0) continue;
+    for (size_t i = 0; i < sim.particles().size(); ++i) {
+      if (sim.particles().id[i] >= tracer.size() || tracer[sim.particles().id[i]] != 0) continue;
       const dem::Vec3 p = sim.particles().position(i);
       if (!bx_.contains(p)) continue;
       total += sim.particles().mass[i];

@@ -76,6 +76,12 @@ void saveCheckpoint(const Simulation& sim, const std::string& path) {
   w.put<uint64_t>(p.size());
   forEachArray(p, [&](std::vector<double>& a) { w.putVec(a); });
   w.putVec(p.species);
+  std::vector<uint32_t> ids = p.id;
+  if (ids.size() != p.size()) {
+    ids.resize(p.size());
+    for (size_t k = 0; k < ids.size(); ++k) ids[k] = static_cast<uint32_t>(k);
+  }
+  w.putVec(ids);
   auto& walls = const_cast<Simulation&>(sim).walls();
   w.put<uint64_t>(walls.size());
   for (const auto& wall : walls) {
@@ -158,6 +164,7 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
   Particles p;
   forEachArray(p, [&](std::vector<double>& a) { r.getVec(a, n); });
   r.getVec(p.species, n);
+  r.getVec(p.id, n);
   const uint64_t nw = r.get<uint64_t>();
   if (nw != sim.walls().size()) {
     throw DemError(path + ": checkpoint has " + std::to_string(nw) + " walls, the run has " +
@@ -180,15 +187,21 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     throw DemError(path + ": checkpoint has " + std::to_string(nb) + " bonds, the run has " +
                    std::to_string(sim.bonds().size()));
   }
-  for (auto& b : sim.bonds()) {
+  // Bond ends are saved in the saved run's particle order; they are checked once restore()
+  // has carried the run's bonds over to that order.
+  std::vector<std::pair<uint32_t, uint32_t>> bond_ends;
+  std::vector<BondState> bond_states;
+  for (uint64_t k = 0; k < nb; ++k) {
     const uint32_t i = r.get<uint32_t>(), j = r.get<uint32_t>();
-    if (i != b.i || j != b.j) throw DemError(path + ": checkpoint bonds differ from the run's");
-    b.state.normal_force = r.get<double>();
-    for (int k = 0; k < 3; ++k) b.state.shear_force[k] = r.get<double>();
-    b.state.twist_moment = r.get<double>();
-    for (int k = 0; k < 3; ++k) b.state.bend_moment[k] = r.get<double>();
-    b.state.broken = r.get<uint8_t>() != 0;
-    b.state.broke_in_tension = r.get<uint8_t>() != 0;
+    BondState st;
+    st.normal_force = r.get<double>();
+    for (int q = 0; q < 3; ++q) st.shear_force[q] = r.get<double>();
+    st.twist_moment = r.get<double>();
+    for (int q = 0; q < 3; ++q) st.bend_moment[q] = r.get<double>();
+    st.broken = r.get<uint8_t>() != 0;
+    st.broke_in_tension = r.get<uint8_t>() != 0;
+    bond_ends.emplace_back(i, j);
+    bond_states.push_back(st);
   }
   const uint64_t nc = r.get<uint64_t>();
   if (nc != sim.clumps().size()) {
@@ -211,7 +224,18 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     throw DemError(path + ": checkpoint dt " + std::to_string(dt) + " s differs from the run's " +
                    std::to_string(sim.options().dt) + " s");
   }
+  if (p.size() != sim.particles().size()) {
+    throw DemError(path + ": checkpoint has " + std::to_string(p.size()) + " particles, the run has " +
+                   std::to_string(sim.particles().size()));
+  }
   sim.restore(std::move(p), std::move(hist), t, step, dt);
+  for (size_t k = 0; k < bond_ends.size(); ++k) {
+    Bond& b = sim.bonds()[k];
+    if (b.i != bond_ends[k].first || b.j != bond_ends[k].second) {
+      throw DemError(path + ": checkpoint bonds differ from the run's (bond " + std::to_string(k) + ")");
+    }
+    b.state = bond_states[k];
+  }
 }
 
 }  // namespace dem

@@ -19,7 +19,30 @@ size_t Particles::add(const Vec3& p, double r, double density, int sp, const Vec
   inv_mass.push_back(1.0 / m);
   inv_inertia.push_back(1.0 / (0.4 * m * r * r));
   species.push_back(sp);
+  id.push_back(static_cast<uint32_t>(x.size() - 1));
   return x.size() - 1;
+}
+
+namespace {
+template <class T>
+void gather(std::vector<T>& a, const std::vector<uint32_t>& order) {
+  std::vector<T> b(order.size());
+  for (size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+  a.swap(b);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<uint32_t>& order) {
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass,
+                  &inv_mass, &inv_inertia}) {
+    gather(*a, order);
+  }
+  gather(species, order);
+  if (id.size() != order.size()) {
+    id.resize(order.size());
+    for (size_t k = 0; k < id.size(); ++k) id[k] = static_cast<uint32_t>(k);
+  }
+  gather(id, order);
 }
 
 }  // namespace dem

@@ -198,13 +198,37 @@ void Simulation::initialise() {
 
 void Simulation::restore(Particles p, History h, double t, long step, double dt) {
   if (p.size() == 0) throw DemError("restore: no particles");
+  if (p.id.size() != p.size()) {
+    p.id.resize(p.size());
+    for (size_t k = 0; k < p.id.size(); ++k) p.id[k] = static_cast<uint32_t>(k);
+  }
+  if (p.size() == p_.size()) {
+    // The saved run may have reordered its particles: carry clumps and bonds over by id.
+    std::vector<uint32_t> index_of_id(p.size(), 0);
+    for (size_t k = 0; k < p.size(); ++k) {
+      if (p.id[k] >= p.size()) throw DemError("restore: particle id out of range");
+      index_of_id[p.id[k]] = static_cast<uint32_t>(k);
+    }
+    std::vector<uint32_t> to_new(p_.size());
+    for (size_t k = 0; k < p_.size(); ++k) {
+      const uint32_t id = k < p_.id.size() ? p_.id[k] : static_cast<uint32_t>(k);
+      to_new[k] = index_of_id[id];
+    }
+    remapTopology(to_new);
+  }
   p_ = std::move(p);
   t_ = t;
   step_ = step;
   dt_ = dt;
   makeNeighborList();
   nl_->build(p_);
-  sizeHistory();
+  wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
+  wall_held_.assign(p_.size() * walls_.size(), 0);
+  tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
+  applyHistory(h);
+}
+
+void Simulation::applyHistory(const History& h) {
   const size_t nw = walls_.size(), nt = tools_.size();
   for (const auto& kv : h) {
     const uint32_t i = static_cast<uint32_t>(kv.first >> 32), j = static_cast<uint32_t>(kv.first & 0xffffffffu);
@@ -220,6 +244,52 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt)
       nl_->held()[static_cast<size_t>(k)] = 1;
     }
   }
+}
+
+void Simulation::remapTopology(const std::vector<uint32_t>& to_new) {
+  std::vector<int32_t> clump_of(to_new.size(), -1);
+  for (size_t k = 0; k < to_new.size() && k < clump_of_.size(); ++k) clump_of[to_new[k]] = clump_of_[k];
+  clump_of_.swap(clump_of);
+  for (auto& c : clumps_) {
+    for (auto& m : c.members) m = to_new[m];
+  }
+  for (auto& b : bonds_) {  // i and j keep their sides: the bond state is signed from i
+    b.i = to_new[b.i];
+    b.j = to_new[b.j];
+  }
+}
+
+void Simulation::reorderByCell() {
+  nl_->build(p_);
+  const std::vector<uint32_t> order = nl_->cellOrder();
+  const size_t n = p_.size();
+  if (order.size() != n) return;  // fewer than two particles: nothing to sort
+  std::vector<uint32_t> to_new(n);
+  for (size_t k = 0; k < n; ++k) to_new[order[k]] = static_cast<uint32_t>(k);
+  // Pair history by the new indices; walls' and tools' rows move with their particles.
+  History h;
+  const auto& pairs = nl_->pairs();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (nl_->shears()[k].isZero(0.0)) continue;
+    const uint32_t a = to_new[pairs[k].first], b = to_new[pairs[k].second];
+    h[pairKey(std::min(a, b), std::max(a, b))] = nl_->shears()[k];
+  }
+  auto rows = [&](auto& v, size_t width) {
+    auto w = v;
+    for (size_t k = 0; k < n; ++k) {
+      for (size_t c = 0; c < width; ++c) w[k * width + c] = v[order[k] * width + c];
+    }
+    v.swap(w);
+  };
+  sizeHistory();
+  rows(wall_shear_, walls_.size());
+  rows(wall_held_, walls_.size());
+  rows(tool_shear_, tools_.size());
+  p_.permute(order);
+  remapTopology(to_new);
+  makeNeighborList();
+  nl_->build(p_);
+  applyHistory(h);
 }
 
 void Simulation::sizeHistory() {
@@ -588,10 +658,14 @@ void Simulation::reportBlowUp(size_t i) const {
 StepStats Simulation::step() {
   // The step, in order (LIGGGHTS verlet.cpp): half kick and drift (with the largest
   // displacement since the last neighbour build), neighbour rebuild when a particle moved
-  // more than half the skin, forces, second half kick, blow-up check.
+  // more than half the skin (every reorder_every steps with the particles sorted by cell
+  // first, LIGGGHTS atom_modify sort), forces, second half kick, blow-up check.
   StepStats s;
   const double moved2 = kickDrift();
-  if (moved2 > 0.25 * nl_->skin() * nl_->skin()) {
+  if (opt_.reorder_every > 0 && step_ > 0 && step_ % opt_.reorder_every == 0) {
+    reorderByCell();  // at fixed step numbers, so a restart reorders where the run did
+    s.rebuilt = true;
+  } else if (moved2 > 0.25 * nl_->skin() * nl_->skin()) {
     nl_->build(p_);
     s.rebuilt = true;
   }

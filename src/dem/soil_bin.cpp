@@ -195,6 +195,8 @@ void writeVtk(const Simulation& sim, const std::string& path) {
   for (size_t i = 0; i < p.size(); ++i) f << p.radius[i] << "\n";
   f << "SCALARS species int 1\nLOOKUP_TABLE default\n";
   for (size_t i = 0; i < p.size(); ++i) f << p.species[i] << "\n";
+  f << "SCALARS id int 1\nLOOKUP_TABLE default\n";
+  for (size_t i = 0; i < p.size(); ++i) f << (i < p.id.size() ? p.id[i] : i) << "\n";
   f << "VECTORS velocity double\n";
   for (size_t i = 0; i < p.size(); ++i) f << p.vx[i] << " " << p.vy[i] << " " << p.vz[i] << "\n";
 }

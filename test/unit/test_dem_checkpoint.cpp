@@ -89,3 +89,86 @@ TEST(DemCheckpoint, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(a->particles().wz[i], b->particles().wz[i]) << i;
   }
 }
+
+namespace {
+// The pile with a straw clump dropped on it and a bonded column beside it, sorting by cell
+// every `reorder` steps.
+std::unique_ptr<Simulation> mixed(long reorder) {
+  MaterialTable m;
+  const int s = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
+  const int t = m.addSpecies({"steel", 7860.0, 7.9e10, 0.3});
+  m.setInteraction(s, s, {0.6, 0.5, 0.6});
+  m.setInteraction(s, t, {0.6, 0.6, 0.35});
+  m.setInteraction(t, t, {0.5, 0.5, 0.0});
+  SimulationOptions o;
+  o.reorder_every = reorder;
+  auto sim = std::make_unique<Simulation>(m, o);
+  // Added high to low so that sorting by cell really moves them.
+  for (int k = 3; k >= 0; --k) {
+    for (int i = 4; i >= 0; --i) {
+      for (int j = 0; j < 5; ++j) {
+        sim->particles().add(Vec3(0.0105 * i, 0.0105 * j + 0.002 * k, 0.006 + 0.0105 * k), 0.005, 1280.0, 0);
+      }
+    }
+  }
+  std::vector<Vec3> c;
+  for (int q = 0; q < 5; ++q) c.push_back(Vec3(0.005 + 0.006 * q, 0.02, 0.06));
+  sim->addClump(c, std::vector<double>(5, 0.004), 241.0, 0, Vec3::Zero(), Vec3(0, 0, 3));
+  const size_t b0 = sim->particles().size();
+  for (int q = 0; q < 4; ++q) sim->particles().add(Vec3(0.07, 0.02, 0.0055 + 0.0099 * q), 0.005, 1280.0, 0);
+  BondParameters bp;
+  for (int q = 0; q < 3; ++q) sim->addBond(static_cast<uint32_t>(b0 + q), static_cast<uint32_t>(b0 + q + 1), bp);
+  sim->addWall({Vec3::Zero(), Vec3::UnitZ(), 1, Vec3::Zero()});
+  return sim;
+}
+
+std::vector<Vec3> byId(const Simulation& s) {
+  std::vector<Vec3> out(s.particles().size());
+  for (size_t i = 0; i < out.size(); ++i) out[s.particles().id[i]] = s.particles().position(i);
+  return out;
+}
+}  // namespace
+
+TEST(DemCheckpoint, SortingByCellKeepsTheRunAndItsTopology) {
+  auto plain = mixed(0), sorted = mixed(7);
+  plain->initialise();
+  sorted->initialise();
+  plain->run(700);
+  sorted->run(700);
+  // Only the order of the sums changed: the same motion to round-off.
+  const auto a = byId(*plain), b = byId(*sorted);
+  double worst = 0.0;
+  for (size_t k = 0; k < a.size(); ++k) worst = std::max(worst, (a[k] - b[k]).norm());
+  EXPECT_LT(worst, 1e-9);
+  bool moved = false;
+  for (size_t i = 0; i < sorted->particles().size(); ++i) moved |= sorted->particles().id[i] != i;
+  EXPECT_TRUE(moved) << "the test needs particles that sorting moves";
+  // The arrays are in cell order right after a sort.
+  sorted->reorderByCell();
+  const auto& order = sorted->neighbors().cellOrder();
+  for (size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
+  // Clump members and bond ends follow their particles.
+  const auto& cl = sorted->clumps()[0];
+  for (size_t q = 0; q < cl.members.size(); ++q) EXPECT_EQ(sorted->particles().id[cl.members[q]], 100 + q);
+  EXPECT_EQ(sorted->particles().id[sorted->bonds()[0].i], 105u);
+  EXPECT_EQ(sorted->particles().id[sorted->bonds()[2].j], 108u);
+}
+
+TEST(DemCheckpoint, RestartAcrossSortsIsIdentical) {
+  auto a = mixed(50);
+  a->initialise();
+  a->run(175);
+  const std::string path = ::testing::TempDir() + "/mixed.ckpt";
+  saveCheckpoint(*a, path);
+  a->run(175);
+  auto b = mixed(50);  // built in the original order; the checkpoint holds the sorted one
+  loadCheckpoint(*b, path);
+  b->run(175);
+  for (size_t i = 0; i < a->particles().size(); ++i) {
+    ASSERT_EQ(a->particles().id[i], b->particles().id[i]);
+    EXPECT_EQ(a->particles().x[i], b->particles().x[i]) << i;
+    EXPECT_EQ(a->particles().wz[i], b->particles().wz[i]) << i;
+  }
+  EXPECT_EQ(a->bonds()[1].state.normal_force, b->bonds()[1].state.normal_force);
+  EXPECT_EQ(a->clumps()[0].q.coeffs(), b->clumps()[0].q.coeffs());
+}

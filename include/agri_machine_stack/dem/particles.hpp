@@ -19,6 +19,9 @@ struct Particles {
   std::vector<double> tx, ty, tz;     ///< torque (N m), this step
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<int32_t> species;
+  /// The index the particle was added with: stable when the arrays are reordered by cell,
+  /// so per-particle data kept outside the engine is looked up by id.
+  std::vector<uint32_t> id;
 
   size_t size() const { return x.size(); }
   /// Adds a solid sphere of the given density; returns its index.
@@ -30,8 +33,10 @@ struct Particles {
   void setSpin(size_t i, const Vec3& w) { wx[i] = w.x(); wy[i] = w.y(); wz[i] = w.z(); }
   void addForce(size_t i, const Vec3& f) { fx[i] += f.x(); fy[i] += f.y(); fz[i] += f.z(); }
   void addTorque(size_t i, const Vec3& t) { tx[i] += t.x(); ty[i] += t.y(); tz[i] += t.z(); }
+  /// Reorders every array: the new particle k is the old order[k].
+  void permute(const std::vector<uint32_t>& order);
   /// Bytes of particle state per particle (for the benchmarks' memory figure).
-  static constexpr size_t bytesPerParticle() { return 19 * sizeof(double) + sizeof(int32_t); }
+  static constexpr size_t bytesPerParticle() { return 19 * sizeof(double) + sizeof(int32_t) + sizeof(uint32_t); }
 };
 
 }  // namespace dem

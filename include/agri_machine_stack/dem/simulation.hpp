@@ -41,6 +41,7 @@ struct SimulationOptions {
   double skin = 0.0;              ///< m; 0: 0.5 x the smallest radius
   Vec3 gravity = Vec3(0, 0, -9.81);
   double max_speed = 100.0;       ///< m/s; faster means a blow-up
+  long reorder_every = 1000;      ///< steps between sorting the particles by cell (locality); 0: never
 };
 
 struct StepStats {
@@ -107,6 +108,9 @@ class Simulation {
   /// interrupted run would have made); builds the neighbour list from the positions.
   void restore(Particles p, History h, double t, long step, double dt);
   const SimulationOptions& options() const { return opt_; }
+  /// Sorts the particles by neighbour cell for memory locality (ids stay; clumps, bonds and
+  /// contact histories follow). step() does it every options().reorder_every steps.
+  void reorderByCell();
 
  private:
   /// First half kick and drift; returns the largest squared displacement since the last
@@ -126,6 +130,9 @@ class Simulation {
   /// Range t's wall contacts (candidates only); returns the contacts.
   long wallsOfRange(int t);
   void makeNeighborList();
+  void applyHistory(const History& h);
+  /// Moves clump members, clump_of_ and bond ends to new particle indices.
+  void remapTopology(const std::vector<uint32_t>& to_new);
   void wallForce(uint32_t i, size_t w, StepStats& s);
   void bondForce(Bond& b);
   void toolForces(StepStats& s);
