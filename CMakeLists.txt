@@ -71,6 +71,7 @@ add_library(ams_core
   src/dem/clump.cpp
   src/dem/tool_mesh.cpp
   src/dem/urdf_tool.cpp
+  src/dem/active_region.cpp
   src/dem/materials_yaml.cpp
   src/dem/soil_bin.cpp)
 target_include_directories(ams_core PUBLIC include)

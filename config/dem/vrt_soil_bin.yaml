@@ -1,11 +1,11 @@
 # Reduced VRT soil bin (spec section 5) for `agri dem run`: one vertical rotor through a
 # short bin with straw. Units SI. Departures from the study (for minutes of run time on 2
-# cores): bin 0.45 x 0.25 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 20 mm instead of
+# cores): bin 0.55 x 0.25 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 20 mm instead of
 # 150 / 350 mm, blade depth 50 mm, 5 cm straw only.
 materials: materials_vrt.yaml   # material set, relative to this file (required)
 seed: 1                         # RNG seed of the bed and straw, default 1
 bed:
-  length: 0.45                  # m along travel, default 0.4
+  length: 0.55                  # m along travel, default 0.4
   width: 0.25                   # m, default 0.25
   tilled_depth: 0.06            # m, default 0.15
   pan_depth: 0.02               # m, default 0.03
@@ -32,13 +32,15 @@ tool:
   start_x: -0.12                # m, default 0: rotor axis at the start (outside the bin: it enters from the end)
   y: 0.125                      # m, default width / 2
 run:
-  distance: 0.45                # m travelled, default 0.3
+  distance: 0.55                # m travelled, default 0.3: the blades stop short of the far wall
+  land_s: 0.1                   # s, default 0.1: the rotor is lifted clear and thrown soil and straw land before measuring
   strip_width: 0.25             # m, default 0.25: worked strip for boxes and flatness
-  box_length: 0.1               # m, default 0.1: straw measuring boxes along the strip
+  box_length: 0.1               # m, default 0.1: straw measuring boxes along the strip (from where the blades reach in to R short of the end of the pass; flatness lines likewise)
 timestep:
   rayleigh_fraction: 0.2        # 1, default 0.2 (dt = fraction x smallest Rayleigh time)
 output:
   dir: results/dem/vrt          # default results/dem
   heightmap_cell: 0.01          # m, default 0.01
+  surface_max_speed: 0.1        # m/s, default 0.1: soil faster than this after landing is in flight, not surface
   vtk_frames: 4                 # default 4 during the pass, plus the final frame
   progress_s: 2.0               # s of wall time between progress lines, default 2

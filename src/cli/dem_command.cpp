@@ -43,7 +43,7 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
 
 void writeHeightmap(const dem::Heightmap& h, const std::string& path) {
   std::ofstream f(path);
-  f << "# surface height (m): the highest soil particle top (z + r) whose centre lies in the cell; empty cells blank\n";
+  f << "# surface height (m): the highest soil particle top (z + r) whose centre lies in the cell, soil in flight (after the pass: faster than output.surface_max_speed) left out; empty cells blank\n";
   f << "x_m,y_m,z_m\n";
   for (int j = 0; j < h.ny; ++j) {
     for (int i = 0; i < h.nx; ++i) {
@@ -93,6 +93,20 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   dem::SimulationOptions so;
   so.rayleigh_fraction = num(sc["timestep"], "rayleigh_fraction", 0.2, file, "timestep");
   so.dt = num(sc["timestep"], "dt", 0.0, file, "timestep");
+  so.max_speed = num(sc["timestep"], "max_speed", so.max_speed, file, "timestep");
+  so.reorder_every = static_cast<long>(num(sc["timestep"], "reorder_every", static_cast<double>(so.reorder_every), file, "timestep"));
+  // The active region applies to the pass only: the bed settles everywhere first.
+  dem::ActiveRegionOptions window;
+  if (const YAML::Node ar = sc["active_region"]) {
+    window.enabled = true;
+    window.margin = num(ar, "margin", window.margin, file, "active_region");
+    window.rest_speed = num(ar, "rest_speed", window.rest_speed, file, "active_region");
+    window.update_every = static_cast<long>(num(ar, "update_every", static_cast<double>(window.update_every), file, "active_region"));
+    if (!(window.margin > 0) || !(window.rest_speed >= 0) || window.update_every < 1) {
+      throw dem::DemError(file + ": active_region needs margin > 0 m, rest_speed >= 0 m/s, update_every >= 1");
+    }
+  }
+  if (!(so.max_speed > 0) || so.reorder_every < 0) throw dem::DemError(file + ": timestep.max_speed must be > 0 and reorder_every >= 0");
   dem::Simulation sim(mat, so);
 
   dem::BedSpec bed;
@@ -172,7 +186,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   // Straw boxes along the worked strip (the study's bins 600 mm apart; shorter here).
   std::vector<dem::Box> boxes;
   const double bx = num(sc["run"], "box_length", 0.1, file, "run");
-  for (double x = std::max(0.0, rotor.x0 + rotor.radius); x + bx <= std::min(bed.length, rotor.x0 + distance); x += bx) {
+  for (double x = std::max(0.0, rotor.x0 + rotor.radius); x + bx <= std::min(bed.length, rotor.x0 + distance - rotor.radius); x += bx) {
     boxes.push_back({x, x + bx, rotor.y - 0.5 * strip, rotor.y + 0.5 * strip, -1.0, 10.0});
   }
   std::vector<double> straw_before;
@@ -184,12 +198,19 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   const double t_pass0 = sim.time();
   rotor.place(0.0);
   sim.initialise();
+  if (window.enabled) sim.setActiveRegion(window);
   if (!o.resume.empty()) {
     dem::loadCheckpoint(sim, o.resume);
     std::cerr << "[dem] resumed from " << o.resume << " at t = " << sim.time() << " s\n";
   }
   std::signal(SIGINT, onSigint);
-  const double t_end = t_pass0 + distance / rotor.speed;
+  // After the pass the rotor is lifted clear and the thrown soil and straw land for
+  // run.land_s before anything is measured.
+  const double land = num(sc["run"], "land_s", 0.1, file, "run");
+  if (!(land >= 0)) throw dem::DemError(file + ": run.land_s must be >= 0 s");
+  const double t_pass_end = t_pass0 + distance / rotor.speed;
+  rotor.lift_after = distance / rotor.speed;
+  const double t_end = t_pass_end + land;
   std::ofstream tcsv(dir + "/tool.csv", o.resume.empty() ? std::ios::trunc : std::ios::app);
   if (o.resume.empty()) tcsv << "t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n";
   const long steps_total = static_cast<long>((t_end - sim.time()) / sim.dt());
@@ -198,11 +219,28 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   double last_progress = wall(), torque_sum = 0, power_sum = 0;
   long samples = 0, frame = 0, pass_steps = 0;
   const double wall_pass0 = wall();
+  const double ckpt_every = num(out, "checkpoint_every_s", 0.05, file, "output");
+  const std::string ckpt_path = dir + "/checkpoint.ckpt";
+  double next_ckpt = sim.time() + ckpt_every, last_ckpt_t = -1.0, active_sum = 0.0;
+  long active_samples = 0;
   while (sim.time() < t_end) {
     rotor.place(sim.time() + sim.dt() - t_pass0);
-    sim.step();
+    try {
+      sim.step();
+    } catch (const dem::DemError& e) {
+      // A blow-up: the periodic checkpoint before it is kept (the run never overwrites it
+      // with a bad state).
+      throw dem::DemError(std::string(e.what()) + (last_ckpt_t >= 0 ? "; the last good checkpoint is " + ckpt_path +
+                                                                           " (t = " + std::to_string(last_ckpt_t) + " s)"
+                                                                     : "; no checkpoint was written before it"));
+    }
+    if (ckpt_every > 0 && sim.time() >= next_ckpt) {
+      dem::saveCheckpoint(sim, ckpt_path);
+      last_ckpt_t = sim.time();
+      next_ckpt += ckpt_every;
+    }
     ++pass_steps;
-    if (pass_steps % sample_every == 0) {
+    if (pass_steps % sample_every == 0 && sim.time() <= t_pass_end) {
       dem::Vec3 f = dem::Vec3::Zero();
       double tq = 0, pw = 0;
       f = rotor.mesh->force;
@@ -212,6 +250,8 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
       torque_sum += tq;
       power_sum += pw;
       ++samples;
+      active_sum += static_cast<double>(sim.activeCount()) / sim.particles().size();
+      ++active_samples;
     }
     if (frame_every > 0 && pass_steps % frame_every == 0) {
       dem::writeVtk(sim, dir + "/frame_" + std::to_string(frame++) + ".vtk");
@@ -231,7 +271,10 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
     }
   }
   std::signal(SIGINT, SIG_DFL);
-  const auto after = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan});
+  // Surface after the pass: soil still in flight (faster than output.surface_max_speed) is
+  // not surface.
+  const double surface_v = num(out, "surface_max_speed", 0.1, file, "output");
+  const auto after = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan}, surface_v);
   writeHeightmap(after, dir + "/heightmap_after.csv");
   dem::writeVtk(sim, dir + "/frame_final.vtk");
   dem::saveCheckpoint(sim, dir + "/final.ckpt");
@@ -271,7 +314,9 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   ccsv << "diameter_m,mass_kg\n";
   for (size_t k = 0; k < d.size(); ++k) ccsv << d[k] << "," << m[k] << "\n";
   int lines = 0;
-  const double flat = flatnessMm(after, std::max(0.0, rotor.x0 + rotor.radius), std::min(bed.length, rotor.x0 + distance), rotor.y - 0.5 * strip,
+  // Transverse lines over the worked length: from where the blades first reach in to where
+  // they were at the end of the pass.
+  const double flat = flatnessMm(after, std::max(0.0, rotor.x0 + rotor.radius), std::min(bed.length, rotor.x0 + distance - rotor.radius), rotor.y - 0.5 * strip,
                                  rotor.y + 0.5 * strip, lines);
   nlohmann::json j;
   j["scenario"] = file;
@@ -292,6 +337,8 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   j["mean_axis_torque_nm"] = samples ? torque_sum / samples : 0.0;
   j["mean_power_w"] = samples ? power_sum / samples : 0.0;
   j["bonds_broken"] = sim.brokenBonds();
+  j["active_region"] = window.enabled;
+  j["mean_active_fraction"] = active_samples ? active_sum / active_samples : 1.0;
   j["clods"] = d.size();
   j["soil_breakage_rate_percent"] = d.empty() ? 0.0 : quality::soilBreakageRate(d, m);
   j["surface_soil_burial_rate_percent_per_box"] = burial;

@@ -22,6 +22,14 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
 
 void DemRotor::place(double t) const {
   const dem::Vec3 a_world = orientation * axis;
+  if (t > lift_after) {  // out of the bin, at rest
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(omega * lift_after, a_world).toRotationMatrix() * orientation;
+    pose.translation() = dem::Vec3(x0 + speed * lift_after, y, z_bottom - bottom + 1.0);
+    mesh->setMotion(pose, dem::Vec3::Zero(), dem::Vec3::Zero());
+    mesh->setAxis(pose.translation(), a_world);
+    return;
+  }
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = Eigen::AngleAxisd(omega * t, a_world).toRotationMatrix() * orientation;
   pose.translation() = dem::Vec3(x0 + speed * t, y, z_bottom - bottom);

@@ -82,6 +82,9 @@ void saveCheckpoint(const Simulation& sim, const std::string& path) {
     for (size_t k = 0; k < ids.size(); ++k) ids[k] = static_cast<uint32_t>(k);
   }
   w.putVec(ids);
+  std::vector<uint8_t> frozen = sim.frozen();
+  frozen.resize(p.size(), 0);
+  w.putVec(frozen);
   auto& walls = const_cast<Simulation&>(sim).walls();
   w.put<uint64_t>(walls.size());
   for (const auto& wall : walls) {
@@ -165,6 +168,8 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
   forEachArray(p, [&](std::vector<double>& a) { r.getVec(a, n); });
   r.getVec(p.species, n);
   r.getVec(p.id, n);
+  std::vector<uint8_t> frozen;
+  r.getVec(frozen, n);
   const uint64_t nw = r.get<uint64_t>();
   if (nw != sim.walls().size()) {
     throw DemError(path + ": checkpoint has " + std::to_string(nw) + " walls, the run has " +
@@ -228,7 +233,7 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     throw DemError(path + ": checkpoint has " + std::to_string(p.size()) + " particles, the run has " +
                    std::to_string(sim.particles().size()));
   }
-  sim.restore(std::move(p), std::move(hist), t, step, dt);
+  sim.restore(std::move(p), std::move(hist), t, step, dt, std::move(frozen));
   for (size_t k = 0; k < bond_ends.size(); ++k) {
     Bond& b = sim.bonds()[k];
     if (b.i != bond_ends[k].first || b.j != bond_ends[k].second) {

@@ -31,7 +31,7 @@ bool NeighborList::needsRebuild(const Particles& p) const {
   return x0_.size() != p.size() || maxDisplacement(p) > 0.5 * skin_;
 }
 
-void NeighborList::build(const Particles& p) {
+void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen) {
   ++builds_;
   const size_t n = p.size();
   x0_ = p.x;
@@ -69,10 +69,28 @@ void NeighborList::build(const Particles& p) {
   cell_items_.assign(n, 0);
   std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+  const bool masked = frozen && frozen->size() == n;
+  std::vector<uint32_t> live(masked ? ncell : 0, 0);  // active particles per cell
+  if (masked) {
+    for (size_t i = 0; i < n; ++i) live[cell_of[i]] += (*frozen)[i] ? 0 : 1;
+  }
   // Particle by particle, its partners j > i in ascending order: the list comes out sorted.
   std::vector<uint32_t> mine;
   for (uint32_t i = 0; i < n; ++i) {
     mine.clear();
+    const bool i_frozen = masked && (*frozen)[i];
+    if (i_frozen) {  // a frozen particle only pairs with active ones: any in reach?
+      uint32_t near = 0;
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -1; dz <= 1; ++dz) {
+            const int jx = cx[i] + dx, jy = cy[i] + dy, jz = cz[i] + dz;
+            if (jx >= 0 && jy >= 0 && jz >= 0 && jx < nx && jy < ny && jz < nz) near += live[index(jx, jy, jz)];
+          }
+        }
+      }
+      if (near == 0) continue;
+    }
     for (int dx = -1; dx <= 1; ++dx) {
       const int jx = cx[i] + dx;
       if (jx < 0 || jx >= nx) continue;
@@ -85,7 +103,7 @@ void NeighborList::build(const Particles& p) {
           const size_t d = index(jx, jy, jz);
           for (uint32_t b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
             const uint32_t j = cell_items_[b];
-            if (j <= i) continue;
+            if (j <= i || (i_frozen && (*frozen)[j])) continue;
             const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j], ddz = p.z[i] - p.z[j];
             const double cut = p.radius[i] + p.radius[j] + skin_ + range_;
             if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) mine.push_back(j);

@@ -68,6 +68,7 @@ void Simulation::toolForces(StepStats& s) {
     Vec3 lo, hi;
     tool.worldBounds(lo, hi);
     for (size_t i = 0; i < p_.size(); ++i) {
+      if (frozen_[i]) continue;  // the window holds the tools: frozen particles are far
       const double r = p_.radius[i];
       const Vec3 c = p_.position(i);
       if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
@@ -188,7 +189,8 @@ void Simulation::initialise() {
   }
   dt_ = opt_.dt > 0 ? opt_.dt : opt_.rayleigh_fraction * tr;
   makeNeighborList();
-  nl_->build(p_);
+  updateActiveRegion();
+  buildNeighbors();
   wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
   wall_held_.assign(p_.size() * walls_.size(), 0);
   tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
@@ -196,7 +198,7 @@ void Simulation::initialise() {
   computeForces(s);  // forces at t = 0 for the first half kick
 }
 
-void Simulation::restore(Particles p, History h, double t, long step, double dt) {
+void Simulation::restore(Particles p, History h, double t, long step, double dt, std::vector<uint8_t> frozen) {
   if (p.size() == 0) throw DemError("restore: no particles");
   if (p.id.size() != p.size()) {
     p.id.resize(p.size());
@@ -221,7 +223,12 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt)
   step_ = step;
   dt_ = dt;
   makeNeighborList();
-  nl_->build(p_);
+  if (frozen.size() == p_.size()) {
+    frozen_ = std::move(frozen);
+  } else {
+    updateActiveRegion();
+  }
+  buildNeighbors();
   wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
   wall_held_.assign(p_.size() * walls_.size(), 0);
   tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
@@ -260,7 +267,7 @@ void Simulation::remapTopology(const std::vector<uint32_t>& to_new) {
 }
 
 void Simulation::reorderByCell() {
-  nl_->build(p_);
+  buildNeighbors();
   const std::vector<uint32_t> order = nl_->cellOrder();
   const size_t n = p_.size();
   if (order.size() != n) return;  // fewer than two particles: nothing to sort
@@ -285,10 +292,11 @@ void Simulation::reorderByCell() {
   rows(wall_shear_, walls_.size());
   rows(wall_held_, walls_.size());
   rows(tool_shear_, tools_.size());
+  rows(frozen_, 1);
   p_.permute(order);
   remapTopology(to_new);
   makeNeighborList();
-  nl_->build(p_);
+  buildNeighbors();
   applyHistory(h);
 }
 
@@ -296,6 +304,7 @@ void Simulation::sizeHistory() {
   wall_shear_.resize(p_.size() * walls_.size(), Vec3::Zero());
   wall_held_.resize(p_.size() * walls_.size(), 1);
   tool_shear_.resize(p_.size() * tools_.size(), Vec3::Zero());
+  frozen_.resize(p_.size(), 0);
 }
 
 Simulation::History Simulation::history() const {
@@ -322,7 +331,9 @@ double Simulation::kickDrift() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
   clump_of_.resize(n, -1);
+  frozen_.resize(n, 0);
   for (auto& c : clumps_) {
+    if (!c.members.empty() && frozen_[c.members[0]]) continue;
     c.halfKick(dt_);
     c.drift(dt_);
     c.placeMembers(p_);
@@ -335,7 +346,7 @@ double Simulation::kickDrift() {
 #pragma omp parallel for schedule(static) reduction(max : m2)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    if (clump_of_[i] < 0) {
+    if (clump_of_[i] < 0 && !frozen_[i]) {
       const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
       p_.vx[i] += a * p_.fx[i];
       p_.vy[i] += a * p_.fy[i];
@@ -358,12 +369,15 @@ double Simulation::kickDrift() {
 long Simulation::finalKick() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
-  for (auto& c : clumps_) c.halfKick(dt_);
+  for (auto& c : clumps_) {
+    if (c.members.empty() || !frozen_[c.members[0]]) c.halfKick(dt_);
+  }
   const double vmax2 = opt_.max_speed * opt_.max_speed;
   long bad = static_cast<long>(n);
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
+    if (frozen_[i]) continue;
     if (clump_of_[i] < 0) {
       const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
       p_.vx[i] += a * p_.fx[i];
@@ -515,7 +529,7 @@ void Simulation::prepareWallCandidates() {
     for (size_t w = 0; w < nw; ++w) {
       const PlaneWall& wall = walls_[w];
       const double dist = (p_.position(i) - wall.point).dot(wall.normal);
-      if (dist < p_.radius[i] + reach) {
+      if (dist < p_.radius[i] + reach && !frozen_[i]) {
         fp.walls.emplace_back(i, static_cast<uint32_t>(w));
       } else if (wall_held_[i * nw + w]) {
         wall_shear_[i * nw + w].setZero();  // out of reach: its contact has ended
@@ -650,7 +664,9 @@ void Simulation::computeForces(StepStats& s) {
 void Simulation::reportBlowUp(size_t i) const {
   const double v = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
   std::ostringstream s;
-  s << "blow-up at step " << step_ << " (t = " << t_ << " s): particle " << i << " has speed " << v
+  s << "blow-up at step " << step_ << " (t = " << t_ << " s): particle " << i << " (id "
+    << (i < p_.id.size() ? p_.id[i] : i) << ", at " << p_.x[i] << ", " << p_.y[i] << ", " << p_.z[i]
+    << " m) has speed " << v
     << " m/s (limit " << opt_.max_speed << "); reduce dt (now " << dt_ << " s)";
   throw DemError(s.str());
 }
@@ -662,11 +678,17 @@ StepStats Simulation::step() {
   // first, LIGGGHTS atom_modify sort), forces, second half kick, blow-up check.
   StepStats s;
   const double moved2 = kickDrift();
+  const ActiveRegionOptions& ar = opt_.active_region;
+  if (ar.enabled && ar.update_every > 0 && step_ % ar.update_every == 0) {
+    updateActiveRegion();  // at fixed step numbers, like the sorting below
+    buildNeighbors();
+    s.rebuilt = true;
+  }
   if (opt_.reorder_every > 0 && step_ > 0 && step_ % opt_.reorder_every == 0) {
     reorderByCell();  // at fixed step numbers, so a restart reorders where the run did
     s.rebuilt = true;
   } else if (moved2 > 0.25 * nl_->skin() * nl_->skin()) {
-    nl_->build(p_);
+    buildNeighbors();
     s.rebuilt = true;
   }
   computeForces(s);

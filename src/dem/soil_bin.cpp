@@ -129,8 +129,9 @@ size_t layStraw(Simulation& sim, const StrawSpec& s, int species) {
 }
 
 Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y0, double y1,
-                           double cell, const std::vector<int>& species) {
+                           double cell, const std::vector<int>& species, double max_speed) {
   Heightmap h;
+  const double v2max = max_speed * max_speed;
   h.x0 = x0;
   h.y0 = y0;
   h.cell = cell;
@@ -141,6 +142,7 @@ Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y
   const Particles& p = sim.particles();
   for (size_t i = 0; i < p.size(); ++i) {
     if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
+    if (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i] > v2max) continue;
     const int ix = static_cast<int>(std::floor((p.x[i] - x0) / cell));
     const int iy = static_cast<int>(std::floor((p.y[i] - y0) / cell));
     if (ix < 0 || iy < 0 || ix >= h.nx || iy >= h.ny) continue;

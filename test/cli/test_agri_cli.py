@@ -322,6 +322,31 @@ class DemCli(Base):
         lines = [tool if ln.startswith("tool:") else ln for ln in base.splitlines()]
         self.fails_with(["dem", "run", self.path("r99.yaml", "\n".join(lines))], "rotor_99")
 
+    def test_blow_up_keeps_the_last_good_checkpoint(self):
+        # A speed limit below the blades' tip speed (about 1.5 m/s) stands in for a blow-up:
+        # the run stops, names the particle, and keeps the periodic checkpoint before it.
+        out = os.path.join(self.tmp, "blow")
+        with open(self.scenario(out)) as f:
+            text = f.read().replace("output: {", "timestep: {max_speed: 1.2}\noutput: {checkpoint_every_s: 0.01, ")
+        r = subprocess.run([AGRI, "dem", "run", self.path("blow.yaml", text)], capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("blow-up at step", r.stderr)
+        self.assertIn("limit 1.2", r.stderr)
+        self.assertIn("last good checkpoint is " + os.path.join(out, "checkpoint.ckpt"), r.stderr)
+        self.assertGreater(os.path.getsize(os.path.join(out, "checkpoint.ckpt")), 0)
+        self.assertFalse(os.path.exists(os.path.join(out, "summary.json")))
+
+    def test_active_region_window(self):
+        out = os.path.join(self.tmp, "win")
+        with open(self.scenario(out)) as f:
+            text = f.read() + "active_region: {margin: 0.02, rest_speed: 0.01, update_every: 50}\n"
+        j = json.loads(agri("dem", "run", self.path("win.yaml", text)).stdout)
+        self.assertTrue(j["active_region"])
+        self.assertLess(j["mean_active_fraction"], 1.0)
+        self.assertGreater(j["mean_active_fraction"], 0.0)
+        bad = text.replace("margin: 0.02", "margin: -1")
+        self.fails_with(["dem", "run", self.path("badwin.yaml", bad)], "active_region needs margin > 0")
+
     def test_tool_from_the_urdf(self):
         # The VRT rotor from urdf/vrt.urdf (R = 0.10 m, two 230 mm plates) in a tiny bin: its
         # blades meet the soil and the summary names where they came from.

@@ -21,6 +21,7 @@ struct DemRotor {
   double bottom = 0.0;   ///< lowest mesh point in the rotor frame's vertical (m)
   double omega = 0.0, speed = 0.0, x0 = 0.0, y = 0.0, z_bottom = 0.0;
   std::string source;    ///< where the blades came from, for the summary
+  double lift_after = 1e300;  ///< s into the pass: from then on the rotor stands lifted 1 m clear
   /// Pose and twist at time t of the pass: the axis at (x0 + speed t, y), the blades'
   /// lowest point at z_bottom, turned omega t about the axis.
   void place(double t) const;

@@ -10,7 +10,7 @@
 namespace agri_machine_stack {
 namespace dem {
 
-constexpr uint32_t kCheckpointVersion = 2;  // 2: particle ids (reordering by cell)
+constexpr uint32_t kCheckpointVersion = 2;  // 2: particle ids (sorting by cell), frozen flags
 
 /// Writes atomically (a temporary file renamed into place). Throws DemError.
 void saveCheckpoint(const Simulation& sim, const std::string& path);

@@ -20,7 +20,9 @@ class NeighborList {
   explicit NeighborList(double skin, double range = 0.0);
 
   bool needsRebuild(const Particles& p) const;
-  void build(const Particles& p);
+  /// frozen (optional, per particle): pairs of two frozen particles are left out (the
+  /// moving active region), so the list grows with the active particles, not the bin.
+  void build(const Particles& p, const std::vector<uint8_t>* frozen = nullptr);
   /// The largest displacement since the last build (m).
   double maxDisplacement(const Particles& p) const;
 

@@ -35,6 +35,18 @@ struct Bond {
   BondState state;
 };
 
+/// Moving active region (optional): only particles within `margin` (in x and y) of the tools'
+/// bounding box, or moving faster than `rest_speed`, are integrated; the rest are frozen in
+/// place (a static boundary for the active ones) until the window reaches them. The set is
+/// updated every `update_every` steps (fixed step numbers, so restarts agree). Contacts
+/// between two frozen particles are not computed, and their tangential history is dropped.
+struct ActiveRegionOptions {
+  bool enabled = false;
+  double margin = 0.1;       ///< m around the tools' bounding box, in x and y
+  double rest_speed = 0.01;  ///< m/s; faster particles stay active outside the window
+  long update_every = 50;    ///< steps
+};
+
 struct SimulationOptions {
   double dt = 0.0;                ///< s; 0: rayleigh_fraction of the smallest Rayleigh time
   double rayleigh_fraction = 0.2;
@@ -42,6 +54,7 @@ struct SimulationOptions {
   Vec3 gravity = Vec3(0, 0, -9.81);
   double max_speed = 100.0;       ///< m/s; faster means a blow-up
   long reorder_every = 1000;      ///< steps between sorting the particles by cell (locality); 0: never
+  ActiveRegionOptions active_region;
 };
 
 struct StepStats {
@@ -106,11 +119,17 @@ class Simulation {
   History history() const;
   /// Continues from a saved state (forces included, so the next half kick is the one the
   /// interrupted run would have made); builds the neighbour list from the positions.
-  void restore(Particles p, History h, double t, long step, double dt);
+  /// `frozen`: the saved run's frozen flags (moving active region), empty for none.
+  void restore(Particles p, History h, double t, long step, double dt, std::vector<uint8_t> frozen = {});
+  /// Per particle: 1 while the moving active region freezes it (empty when never used).
+  const std::vector<uint8_t>& frozen() const { return frozen_; }
+  size_t activeCount() const;
   const SimulationOptions& options() const { return opt_; }
   /// Sorts the particles by neighbour cell for memory locality (ids stay; clumps, bonds and
   /// contact histories follow). step() does it every options().reorder_every steps.
   void reorderByCell();
+  /// Switches the moving active region on or off mid-run (e.g. after settling the bed).
+  void setActiveRegion(const ActiveRegionOptions& a);
 
  private:
   /// First half kick and drift; returns the largest squared displacement since the last
@@ -130,6 +149,10 @@ class Simulation {
   /// Range t's wall contacts (candidates only); returns the contacts.
   long wallsOfRange(int t);
   void makeNeighborList();
+  /// Rebuilds the neighbour list (without pairs of two frozen particles).
+  void buildNeighbors();
+  /// Recomputes the frozen flags from the tools' positions (moving active region).
+  void updateActiveRegion();
   void applyHistory(const History& h);
   /// Moves clump members, clump_of_ and bond ends to new particle indices.
   void remapTopology(const std::vector<uint32_t>& to_new);
@@ -171,6 +194,7 @@ class Simulation {
   ForcePartition part_;
   std::vector<Vec3> wall_shear_;  ///< [particle * walls + wall]
   std::vector<uint8_t> wall_held_;  ///< 1 while wall_shear_ may be non-zero
+  std::vector<uint8_t> frozen_;     ///< per particle, moving active region
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
   double dt_ = 0.0, t_ = 0.0;
   long step_ = 0;

@@ -60,8 +60,9 @@ struct Heightmap {
   std::vector<double> height;
   std::vector<bool> valid;
 };
+/// Particles faster than max_speed (m/s) are in flight, not surface, and are left out.
 Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y0, double y1,
-                           double cell, const std::vector<int>& species);
+                           double cell, const std::vector<int>& species, double max_speed = 1e300);
 
 struct Box {
   double x0, x1, y0, y1, z0, z1;
