@@ -294,19 +294,29 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
     has_cleaning = true;
   } catch (const quality::QualityError&) {
   }
-  // Surface-soil burial (PLOW eq 15) per box: top-layer soil in the bottom third of the
-  // box depth (floor to the settled tilled top) over all top-layer soil in the box.
+  // Tracer-layer masses per box: for each tracer sublayer (0 = the settled tilled layer's
+  // top third), its mass in the top, middle and bottom third of the box depth (floor to the
+  // settled tilled top). Surface-soil burial (PLOW eq 15): layer 0 in the bottom third over
+  // all of layer 0 in the box.
+  std::ofstream tracer_csv(dir + "/tracer_boxes.csv");
+  tracer_csv << "box,x0_m,x1_m,layer,mass_top_third_kg,mass_middle_third_kg,mass_bottom_third_kg\n";
   nlohmann::json burial = nlohmann::json::array();
-  for (const auto& bx_ : boxes) {
-    double bottom = 0.0, total = 0.0;
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    double mass[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (size_t i = 0; i < sim.particles().size(); ++i) {
-      if (sim.particles().id[i] >= tracer.size() || tracer[sim.particles().id[i]] != 0) continue;
+      const uint32_t id = sim.particles().id[i];
+      if (id >= tracer.size() || tracer[id] < 0) continue;
       const dem::Vec3 p = sim.particles().position(i);
-      if (!bx_.contains(p)) continue;
-      total += sim.particles().mass[i];
-      if (p.z() < tilled_top / 3.0) bottom += sim.particles().mass[i];
+      if (!boxes[b].contains(p)) continue;
+      const int third = p.z() < tilled_top / 3.0 ? 2 : (p.z() < 2.0 * tilled_top / 3.0 ? 1 : 0);
+      mass[tracer[id]][third] += sim.particles().mass[i];
     }
-    burial.push_back(total > 0 ? nlohmann::json(100.0 * bottom / total) : nlohmann::json(nullptr));
+    for (int l = 0; l < 3; ++l) {
+      tracer_csv << b << "," << boxes[b].x0 << "," << boxes[b].x1 << "," << l << "," << mass[l][0] << "," << mass[l][1]
+                 << "," << mass[l][2] << "\n";
+    }
+    const double total = mass[0][0] + mass[0][1] + mass[0][2];
+    burial.push_back(total > 0 ? nlohmann::json(100.0 * mass[0][2] / total) : nlohmann::json(nullptr));
   }
   std::vector<double> d, m;
   dem::clodSizes(sim, {tilled, pan}, d, m);

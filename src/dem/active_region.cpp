@@ -22,6 +22,7 @@ void Simulation::setActiveRegion(const ActiveRegionOptions& a) {
 void Simulation::updateActiveRegion() {
   const ActiveRegionOptions& a = opt_.active_region;
   const size_t n = p_.size();
+  moves_dirty_ = true;
   frozen_.assign(n, 0);
   if (!a.enabled || tools_.empty()) return;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);

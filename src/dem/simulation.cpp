@@ -49,6 +49,7 @@ size_t Simulation::addClump(const std::vector<Vec3>& centres, const std::vector<
   for (uint32_t i : c.members) clump_of_[i] = static_cast<int32_t>(clumps_.size());
   c.placeMembers(p_);
   clumps_.push_back(c);
+  moves_dirty_ = true;
   return clumps_.size() - 1;
 }
 
@@ -163,6 +164,16 @@ void Simulation::bondForce(Bond& b) {
   p_.addTorque(j, (rj * n).cross(-b.state.shear_force) - m);
 }
 
+void Simulation::refreshMoves() {
+  const size_t n = p_.size();
+  if (!moves_dirty_ && moves_.size() == n) return;
+  moves_dirty_ = false;
+  clump_of_.resize(n, -1);
+  frozen_.resize(n, 0);
+  moves_.resize(n);
+  for (size_t i = 0; i < n; ++i) moves_[i] = clump_of_[i] < 0 && !frozen_[i] ? 1.0 : 0.0;
+}
+
 void Simulation::makeNeighborList() {
   double rmin = 1e300, rmax = 0.0;
   for (double r : p_.radius) {
@@ -219,6 +230,7 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt,
     remapTopology(to_new);
   }
   p_ = std::move(p);
+  moves_dirty_ = true;
   t_ = t;
   step_ = step;
   dt_ = dt;
@@ -254,6 +266,7 @@ void Simulation::applyHistory(const History& h) {
 }
 
 void Simulation::remapTopology(const std::vector<uint32_t>& to_new) {
+  moves_dirty_ = true;
   std::vector<int32_t> clump_of(to_new.size(), -1);
   for (size_t k = 0; k < to_new.size() && k < clump_of_.size(); ++k) clump_of[to_new[k]] = clump_of_[k];
   clump_of_.swap(clump_of);
@@ -343,21 +356,22 @@ double Simulation::kickDrift() {
   const auto& z0 = nl_->z0();
   const bool track = x0.size() == n;
   double m2 = track ? 0.0 : 1e300;
+  refreshMoves();
+  const double* mv = moves_.data();
+  // Branch-free: clump members and frozen particles have mv = 0 and stay as they are.
 #pragma omp parallel for schedule(static) reduction(max : m2)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    if (clump_of_[i] < 0 && !frozen_[i]) {
-      const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
-      p_.vx[i] += a * p_.fx[i];
-      p_.vy[i] += a * p_.fy[i];
-      p_.vz[i] += a * p_.fz[i];
-      p_.wx[i] += b * p_.tx[i];
-      p_.wy[i] += b * p_.ty[i];
-      p_.wz[i] += b * p_.tz[i];
-      p_.x[i] += dt_ * p_.vx[i];
-      p_.y[i] += dt_ * p_.vy[i];
-      p_.z[i] += dt_ * p_.vz[i];
-    }
+    const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i], d = dt_ * mv[i];
+    p_.vx[i] += a * p_.fx[i];
+    p_.vy[i] += a * p_.fy[i];
+    p_.vz[i] += a * p_.fz[i];
+    p_.wx[i] += b * p_.tx[i];
+    p_.wy[i] += b * p_.ty[i];
+    p_.wz[i] += b * p_.tz[i];
+    p_.x[i] += d * p_.vx[i];
+    p_.y[i] += d * p_.vy[i];
+    p_.z[i] += d * p_.vz[i];
     if (track) {
       const double dx = p_.x[i] - x0[i], dy = p_.y[i] - y0[i], dz = p_.z[i] - z0[i];
       m2 = std::max(m2, dx * dx + dy * dy + dz * dz);
@@ -374,19 +388,19 @@ long Simulation::finalKick() {
   }
   const double vmax2 = opt_.max_speed * opt_.max_speed;
   long bad = static_cast<long>(n);
+  refreshMoves();
+  const double* mv = moves_.data();
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
+    const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i];
+    p_.vx[i] += a * p_.fx[i];
+    p_.vy[i] += a * p_.fy[i];
+    p_.vz[i] += a * p_.fz[i];
+    p_.wx[i] += b * p_.tx[i];
+    p_.wy[i] += b * p_.ty[i];
+    p_.wz[i] += b * p_.tz[i];
     if (frozen_[i]) continue;
-    if (clump_of_[i] < 0) {
-      const double a = h * p_.inv_mass[i], b = h * p_.inv_inertia[i];
-      p_.vx[i] += a * p_.fx[i];
-      p_.vy[i] += a * p_.fy[i];
-      p_.vz[i] += a * p_.fz[i];
-      p_.wx[i] += b * p_.tx[i];
-      p_.wy[i] += b * p_.ty[i];
-      p_.wz[i] += b * p_.tz[i];
-    }
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
     if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2) bad = std::min(bad, ii);
   }
@@ -400,12 +414,13 @@ bool Simulation::pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj) {
   const double d2 = dx * dx + dy * dy + dz * dz;
   uint8_t& held = nl_->held()[k];
   const double reach_max = ri + rj + nl_->range();  // no pair interacts beyond this
-  bool apart = d2 >= reach_max * reach_max || d2 <= 0.0 || (clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]);
-  const PairParameters& pp = mat_.pair(p_.species[i], p_.species[j]);
+  bool apart = d2 >= reach_max * reach_max || d2 <= 0.0;  // most listed pairs end here
+  const PairParameters* pp = nullptr;
   if (!apart) {
+    pp = &mat_.pair(p_.species[i], p_.species[j]);
     double reach = ri + rj;
-    if (pp.surface_energy > 0.0) reach -= JkrNormal::cutoffOverlap(pp, ri * rj / (ri + rj));
-    apart = d2 >= reach * reach;
+    if (pp->surface_energy > 0.0) reach -= JkrNormal::cutoffOverlap(*pp, ri * rj / (ri + rj));
+    apart = d2 >= reach * reach || (clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]);  // or one body
   }
   if (apart) {
     if (held) {
@@ -424,10 +439,10 @@ bool Simulation::pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj) {
   c.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
   const Vec3 wi = p_.spin(i), wj = p_.spin(j);
   c.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * c.normal) - wj.cross(rj * c.normal);
-  const ContactForce cf = hertzMindlin(pp, c, dt_, nl_->shear(k));
+  const ContactForce cf = hertzMindlin(*pp, c, dt_, nl_->shear(k));
   f = cf.force;
-  ti = (-ri * c.normal).cross(cf.tangential) + ConstantTorqueRolling::torque(pp, cf.normal_load, ri, wi);
-  tj = (rj * c.normal).cross(-cf.tangential) + ConstantTorqueRolling::torque(pp, cf.normal_load, rj, wj);
+  ti = (-ri * c.normal).cross(cf.tangential) + ConstantTorqueRolling::torque(*pp, cf.normal_load, ri, wi);
+  tj = (rj * c.normal).cross(-cf.tangential) + ConstantTorqueRolling::torque(*pp, cf.normal_load, rj, wj);
   return true;
 }
 

@@ -258,13 +258,22 @@ class DemCli(Base):
         for k in ("n_particles", "n_straw", "dt", "simulated_s", "wall_s", "flatness_mm", "mean_power_w"):
             self.assertTrue(math.isfinite(j[k]), k)
         self.assertGreater(j["n_straw"], 5)
-        for f in ("heightmap_before.csv", "heightmap_after.csv", "tool.csv", "straw_boxes.csv",
+        for f in ("heightmap_before.csv", "heightmap_after.csv", "tool.csv", "straw_boxes.csv", "tracer_boxes.csv",
                   "clods.csv", "frame_0.vtk", "frame_final.vtk", "summary.json", "final.ckpt"):
             self.assertTrue(os.path.getsize(os.path.join(out, f)) > 0, f)
         with open(os.path.join(out, "tool.csv")) as f:
             rows = list(csv.DictReader(f))
         self.assertGreater(len(rows), 50)
         self.assertTrue(any(abs(float(r["axis_torque_nm"])) > 0 for r in rows))  # the blades met soil
+        # Tracer-layer masses per box; eq 15 recomputed here from them.
+        with open(os.path.join(out, "tracer_boxes.csv")) as f:
+            tr = list(csv.DictReader(f))
+        self.assertEqual(len(tr), 3 * len(j["surface_soil_burial_rate_percent_per_box"]))
+        for b, rate in enumerate(j["surface_soil_burial_rate_percent_per_box"]):
+            top = [r for r in tr if int(r["box"]) == b and r["layer"] == "0"][0]
+            whole = sum(float(top[k]) for k in ("mass_top_third_kg", "mass_middle_third_kg", "mass_bottom_third_kg"))
+            if whole > 0:
+                self.assertAlmostEqual(rate, 100 * float(top["mass_bottom_third_kg"]) / whole, places=6)
 
     def test_interrupt_and_resume_equals_an_uninterrupted_run(self):
         import signal

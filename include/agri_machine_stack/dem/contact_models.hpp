@@ -17,6 +17,8 @@
 // Rolling:  M_r = -mu_r N R_i w_i / |w_i| on each particle (own radius and spin)
 #pragma once
 
+#include <cmath>
+
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
 
@@ -74,6 +76,71 @@ ContactForce hertzMindlin(const PairParameters& p, const ContactInput& c, double
 
 /// Elastic energy stored in a Hertz contact: 8/15 E* sqrt(R*) d^(5/2).
 double hertzEnergy(const PairParameters& p, double r_eff, double overlap);
+
+// The hot parts are defined here, inline, so the pair loop can inline them.
+namespace detail {
+constexpr double kSqrt56 = 0.91287092917527685576;  // sqrt(5/6)
+}
+
+inline Vec3 HertzNormal::force(const PairParameters& p, const ContactInput& c, double a, double& sn) {
+  sn = 2.0 * p.e_star * a;
+  const double elastic = 4.0 / 3.0 * p.e_star * a * c.overlap;
+  const double vn = c.v_rel.dot(c.normal);
+  const double damping = 2.0 * detail::kSqrt56 * p.beta * std::sqrt(sn * c.m_eff) * vn;
+  return (elastic + damping) * c.normal;
+}
+
+inline Vec3 MindlinTangential::force(const PairParameters& p, const ContactInput& c, double a, double sqrt_sn_m,
+                                     double load, double dt, Vec3& xi) {
+  const Vec3 vt = c.v_rel - c.v_rel.dot(c.normal) * c.normal;
+  // Keep the history in the tangent plane (rotate it with the contact, length preserved).
+  const double len2_before = xi.squaredNorm();
+  if (len2_before > 0.0) {
+    xi -= xi.dot(c.normal) * c.normal;
+    const double len2 = xi.squaredNorm();
+    if (len2 > 0.0) xi *= std::sqrt(len2_before / len2);
+  }
+  xi += vt * dt;
+  const double st = 8.0 * p.g_star * a;
+  // sqrt(S_t m*) = sqrt(S_t / S_n) sqrt(S_n m*): one square root fewer per contact.
+  const Vec3 damping = 2.0 * detail::kSqrt56 * p.beta * p.sqrt_st_over_sn * sqrt_sn_m * vt;
+  Vec3 ft = -st * xi + damping;
+  const double cap = p.friction * load;
+  const double mag2 = ft.squaredNorm();
+  if (mag2 > cap * cap) {
+    ft *= cap / std::sqrt(mag2);
+    xi = -(ft - damping) / st;  // the spring holds what the cap allows (LIGGGHTS)
+  }
+  return ft;
+}
+
+inline Vec3 ConstantTorqueRolling::torque(const PairParameters& p, double load, double r, const Vec3& w) {
+  if (p.rolling_friction <= 0.0) return Vec3::Zero();
+  const double wn = w.norm();
+  if (wn < 1e-12) return Vec3::Zero();
+  return -p.rolling_friction * load * r * w / wn;
+}
+
+inline ContactForce hertzMindlin(const PairParameters& p, const ContactInput& c, double dt, Vec3& xi) {
+  ContactForce out;
+  double sn = 0.0;
+  Vec3 fn;
+  double a;
+  if (p.surface_energy > 0.0) {
+    a = JkrNormal::contactRadius(p, c.r_eff, c.overlap);
+    fn = JkrNormal::force(p, c, a, sn);
+    out.normal_load = 4.0 * p.e_star * a * a * a / (3.0 * c.r_eff);
+    out.normal_magnitude = fn.dot(c.normal);
+  } else {
+    a = std::sqrt(c.r_eff * c.overlap);
+    fn = HertzNormal::force(p, c, a, sn);
+    out.normal_magnitude = fn.dot(c.normal);
+    out.normal_load = std::abs(out.normal_magnitude);
+  }
+  out.tangential = MindlinTangential::force(p, c, a, std::sqrt(sn * c.m_eff), out.normal_load, dt, xi);
+  out.force = fn + out.tangential;
+  return out;
+}
 
 }  // namespace dem
 }  // namespace agri_machine_stack

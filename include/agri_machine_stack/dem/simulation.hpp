@@ -195,6 +195,9 @@ class Simulation {
   std::vector<Vec3> wall_shear_;  ///< [particle * walls + wall]
   std::vector<uint8_t> wall_held_;  ///< 1 while wall_shear_ may be non-zero
   std::vector<uint8_t> frozen_;     ///< per particle, moving active region
+  std::vector<double> moves_;       ///< per particle: 1 when integrated itself (free, not frozen), else 0
+  bool moves_dirty_ = true;         ///< clumps, frozen flags or the order changed
+  void refreshMoves();
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
   double dt_ = 0.0, t_ = 0.0;
   long step_ = 0;
