@@ -66,6 +66,7 @@ add_library(ams_core
   src/dem/contact_models.cpp
   src/dem/neighbor_list.cpp
   src/dem/simulation.cpp
+  src/dem/simulation_state.cpp
   src/dem/checkpoint.cpp
   src/dem/parallel_bond.cpp
   src/dem/clump.cpp

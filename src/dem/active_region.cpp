@@ -19,12 +19,14 @@ void Simulation::setActiveRegion(const ActiveRegionOptions& a) {
   if (nl_) buildNeighbors();
 }
 
-void Simulation::updateActiveRegion() {
+bool Simulation::updateActiveRegion() {
   const ActiveRegionOptions& a = opt_.active_region;
   const size_t n = p_.size();
-  moves_dirty_ = true;
+  const std::vector<uint8_t> before = frozen_;
   frozen_.assign(n, 0);
-  if (!a.enabled || tools_.empty()) return;
+  const bool changed = before != frozen_;
+  moves_dirty_ = moves_dirty_ || changed;
+  if (!a.enabled || tools_.empty()) return changed;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const auto& t : tools_) {
     Vec3 l, h;
@@ -45,6 +47,9 @@ void Simulation::updateActiveRegion() {
     for (uint32_t m : c.members) any |= frozen_[m] == 0;
     for (uint32_t m : c.members) frozen_[m] = any ? 0 : 1;
   }
+  if (frozen_ == before) return false;
+  moves_dirty_ = true;
+  return true;
 }
 
 }  // namespace dem

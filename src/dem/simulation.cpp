@@ -209,109 +209,9 @@ void Simulation::initialise() {
   computeForces(s);  // forces at t = 0 for the first half kick
 }
 
-void Simulation::restore(Particles p, History h, double t, long step, double dt, std::vector<uint8_t> frozen) {
-  if (p.size() == 0) throw DemError("restore: no particles");
-  if (p.id.size() != p.size()) {
-    p.id.resize(p.size());
-    for (size_t k = 0; k < p.id.size(); ++k) p.id[k] = static_cast<uint32_t>(k);
-  }
-  if (p.size() == p_.size()) {
-    // The saved run may have reordered its particles: carry clumps and bonds over by id.
-    std::vector<uint32_t> index_of_id(p.size(), 0);
-    for (size_t k = 0; k < p.size(); ++k) {
-      if (p.id[k] >= p.size()) throw DemError("restore: particle id out of range");
-      index_of_id[p.id[k]] = static_cast<uint32_t>(k);
-    }
-    std::vector<uint32_t> to_new(p_.size());
-    for (size_t k = 0; k < p_.size(); ++k) {
-      const uint32_t id = k < p_.id.size() ? p_.id[k] : static_cast<uint32_t>(k);
-      to_new[k] = index_of_id[id];
-    }
-    remapTopology(to_new);
-  }
-  p_ = std::move(p);
-  moves_dirty_ = true;
-  t_ = t;
-  step_ = step;
-  dt_ = dt;
-  makeNeighborList();
-  if (frozen.size() == p_.size()) {
-    frozen_ = std::move(frozen);
-  } else {
-    updateActiveRegion();
-  }
-  buildNeighbors();
-  wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
-  wall_held_.assign(p_.size() * walls_.size(), 0);
-  tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
-  applyHistory(h);
-}
 
-void Simulation::applyHistory(const History& h) {
-  const size_t nw = walls_.size(), nt = tools_.size();
-  for (const auto& kv : h) {
-    const uint32_t i = static_cast<uint32_t>(kv.first >> 32), j = static_cast<uint32_t>(kv.first & 0xffffffffu);
-    if (j >= 0xC0000000u) {
-      if (i < p_.size() && j - 0xC0000000u < nt) tool_shear_[i * nt + (j - 0xC0000000u)] = kv.second;
-    } else if (j >= 0x80000000u) {
-      if (i < p_.size() && j - 0x80000000u < nw) wall_shear_[i * nw + (j - 0x80000000u)] = kv.second;
-      if (i < p_.size() && j - 0x80000000u < nw) wall_held_[i * nw + (j - 0x80000000u)] = 1;
-    } else {
-      const long k = nl_->find(i, j);
-      if (k < 0) throw DemError("restore: a contact in the history is not a neighbour pair");
-      nl_->shear(static_cast<size_t>(k)) = kv.second;
-      nl_->held()[static_cast<size_t>(k)] = 1;
-    }
-  }
-}
 
-void Simulation::remapTopology(const std::vector<uint32_t>& to_new) {
-  moves_dirty_ = true;
-  std::vector<int32_t> clump_of(to_new.size(), -1);
-  for (size_t k = 0; k < to_new.size() && k < clump_of_.size(); ++k) clump_of[to_new[k]] = clump_of_[k];
-  clump_of_.swap(clump_of);
-  for (auto& c : clumps_) {
-    for (auto& m : c.members) m = to_new[m];
-  }
-  for (auto& b : bonds_) {  // i and j keep their sides: the bond state is signed from i
-    b.i = to_new[b.i];
-    b.j = to_new[b.j];
-  }
-}
 
-void Simulation::reorderByCell() {
-  buildNeighbors();
-  const std::vector<uint32_t> order = nl_->cellOrder();
-  const size_t n = p_.size();
-  if (order.size() != n) return;  // fewer than two particles: nothing to sort
-  std::vector<uint32_t> to_new(n);
-  for (size_t k = 0; k < n; ++k) to_new[order[k]] = static_cast<uint32_t>(k);
-  // Pair history by the new indices; walls' and tools' rows move with their particles.
-  History h;
-  const auto& pairs = nl_->pairs();
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    if (nl_->shears()[k].isZero(0.0)) continue;
-    const uint32_t a = to_new[pairs[k].first], b = to_new[pairs[k].second];
-    h[pairKey(std::min(a, b), std::max(a, b))] = nl_->shears()[k];
-  }
-  auto rows = [&](auto& v, size_t width) {
-    auto w = v;
-    for (size_t k = 0; k < n; ++k) {
-      for (size_t c = 0; c < width; ++c) w[k * width + c] = v[order[k] * width + c];
-    }
-    v.swap(w);
-  };
-  sizeHistory();
-  rows(wall_shear_, walls_.size());
-  rows(wall_held_, walls_.size());
-  rows(tool_shear_, tools_.size());
-  rows(frozen_, 1);
-  p_.permute(order);
-  remapTopology(to_new);
-  makeNeighborList();
-  buildNeighbors();
-  applyHistory(h);
-}
 
 void Simulation::sizeHistory() {
   wall_shear_.resize(p_.size() * walls_.size(), Vec3::Zero());
@@ -320,25 +220,6 @@ void Simulation::sizeHistory() {
   frozen_.resize(p_.size(), 0);
 }
 
-Simulation::History Simulation::history() const {
-  History h;
-  const auto& pairs = nl_->pairs();
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    if (!nl_->shears()[k].isZero(0.0)) h[pairKey(pairs[k].first, pairs[k].second)] = nl_->shears()[k];
-  }
-  const size_t nw = walls_.size(), nt = tools_.size();
-  for (size_t i = 0; i < p_.size(); ++i) {
-    for (size_t w = 0; w < nw; ++w) {
-      const Vec3& v = wall_shear_[i * nw + w];
-      if (!v.isZero(0.0)) h[pairKey(static_cast<uint32_t>(i), 0x80000000u + static_cast<uint32_t>(w))] = v;
-    }
-    for (size_t t = 0; t < nt; ++t) {
-      const Vec3& v = tool_shear_[i * nt + t];
-      if (!v.isZero(0.0)) h[pairKey(static_cast<uint32_t>(i), 0xC0000000u + static_cast<uint32_t>(t))] = v;
-    }
-  }
-  return h;
-}
 
 double Simulation::kickDrift() {
   const double h = 0.5 * dt_;
@@ -363,12 +244,7 @@ double Simulation::kickDrift() {
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
     const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i], d = dt_ * mv[i];
-    p_.vx[i] += a * p_.fx[i];
-    p_.vy[i] += a * p_.fy[i];
-    p_.vz[i] += a * p_.fz[i];
-    p_.wx[i] += b * p_.tx[i];
-    p_.wy[i] += b * p_.ty[i];
-    p_.wz[i] += b * p_.tz[i];
+    p_.kick(i, a, b);
     p_.x[i] += d * p_.vx[i];
     p_.y[i] += d * p_.vy[i];
     p_.z[i] += d * p_.vz[i];
@@ -394,12 +270,7 @@ long Simulation::finalKick() {
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
     const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i];
-    p_.vx[i] += a * p_.fx[i];
-    p_.vy[i] += a * p_.fy[i];
-    p_.vz[i] += a * p_.fz[i];
-    p_.wx[i] += b * p_.tx[i];
-    p_.wy[i] += b * p_.ty[i];
-    p_.wz[i] += b * p_.tz[i];
+    p_.kick(i, a, b);
     if (frozen_[i]) continue;
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
     if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2) bad = std::min(bad, ii);
@@ -694,9 +565,8 @@ StepStats Simulation::step() {
   StepStats s;
   const double moved2 = kickDrift();
   const ActiveRegionOptions& ar = opt_.active_region;
-  if (ar.enabled && ar.update_every > 0 && step_ % ar.update_every == 0) {
-    updateActiveRegion();  // at fixed step numbers, like the sorting below
-    buildNeighbors();
+  if (ar.enabled && ar.update_every > 0 && step_ % ar.update_every == 0 && updateActiveRegion()) {
+    buildNeighbors();  // at fixed step numbers (like the sorting below), when the set changed
     s.rebuilt = true;
   }
   if (opt_.reorder_every > 0 && step_ > 0 && step_ % opt_.reorder_every == 0) {

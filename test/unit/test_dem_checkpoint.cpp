@@ -7,14 +7,19 @@
 using namespace agri_machine_stack::dem;
 
 namespace {
-std::unique_ptr<Simulation> pile() {
+// VRT tilled soil (species 0) and steel (1), spec 5.
+MaterialTable soilAndSteel() {
   MaterialTable m;
   const int s = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
   const int t = m.addSpecies({"steel", 7860.0, 7.9e10, 0.3});
   m.setInteraction(s, s, {0.6, 0.5, 0.6});
   m.setInteraction(s, t, {0.6, 0.6, 0.35});
   m.setInteraction(t, t, {0.5, 0.5, 0.0});
-  auto sim = std::make_unique<Simulation>(m, SimulationOptions{});
+  return m;
+}
+
+std::unique_ptr<Simulation> pile() {
+  auto sim = std::make_unique<Simulation>(soilAndSteel(), SimulationOptions{});
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 5; ++j) {
       for (int k = 0; k < 4; ++k) {
@@ -94,15 +99,9 @@ namespace {
 // The pile with a straw clump dropped on it and a bonded column beside it, sorting by cell
 // every `reorder` steps.
 std::unique_ptr<Simulation> mixed(long reorder) {
-  MaterialTable m;
-  const int s = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
-  const int t = m.addSpecies({"steel", 7860.0, 7.9e10, 0.3});
-  m.setInteraction(s, s, {0.6, 0.5, 0.6});
-  m.setInteraction(s, t, {0.6, 0.6, 0.35});
-  m.setInteraction(t, t, {0.5, 0.5, 0.0});
   SimulationOptions o;
   o.reorder_every = reorder;
-  auto sim = std::make_unique<Simulation>(m, o);
+  auto sim = std::make_unique<Simulation>(soilAndSteel(), o);
   // Added high to low so that sorting by cell really moves them.
   for (int k = 3; k >= 0; --k) {
     for (int i = 4; i >= 0; --i) {

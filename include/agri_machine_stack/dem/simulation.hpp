@@ -151,8 +151,9 @@ class Simulation {
   void makeNeighborList();
   /// Rebuilds the neighbour list (without pairs of two frozen particles).
   void buildNeighbors();
-  /// Recomputes the frozen flags from the tools' positions (moving active region).
-  void updateActiveRegion();
+  /// Recomputes the frozen flags from the tools' positions (moving active region); true
+  /// when any flag changed.
+  bool updateActiveRegion();
   void applyHistory(const History& h);
   /// Moves clump members, clump_of_ and bond ends to new particle indices.
   void remapTopology(const std::vector<uint32_t>& to_new);

@@ -1,0 +1,135 @@
+// Simulation state kept across a restart or a reordering: contact history out and in,
+// restore from a checkpoint, and sorting the particles by cell.
+#include <algorithm>
+
+#include "agri_machine_stack/dem/simulation.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+void Simulation::restore(Particles p, History h, double t, long step, double dt, std::vector<uint8_t> frozen) {
+  if (p.size() == 0) throw DemError("restore: no particles");
+  if (p.id.size() != p.size()) {
+    p.id.resize(p.size());
+    for (size_t k = 0; k < p.id.size(); ++k) p.id[k] = static_cast<uint32_t>(k);
+  }
+  if (p.size() == p_.size()) {
+    // The saved run may have reordered its particles: carry clumps and bonds over by id.
+    std::vector<uint32_t> index_of_id(p.size(), 0);
+    for (size_t k = 0; k < p.size(); ++k) {
+      if (p.id[k] >= p.size()) throw DemError("restore: particle id out of range");
+      index_of_id[p.id[k]] = static_cast<uint32_t>(k);
+    }
+    std::vector<uint32_t> to_new(p_.size());
+    for (size_t k = 0; k < p_.size(); ++k) {
+      const uint32_t id = k < p_.id.size() ? p_.id[k] : static_cast<uint32_t>(k);
+      to_new[k] = index_of_id[id];
+    }
+    remapTopology(to_new);
+  }
+  p_ = std::move(p);
+  moves_dirty_ = true;
+  t_ = t;
+  step_ = step;
+  dt_ = dt;
+  makeNeighborList();
+  if (frozen.size() == p_.size()) {
+    frozen_ = std::move(frozen);
+  } else {
+    updateActiveRegion();
+  }
+  buildNeighbors();
+  wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
+  wall_held_.assign(p_.size() * walls_.size(), 0);
+  tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
+  applyHistory(h);
+}
+
+void Simulation::applyHistory(const History& h) {
+  const size_t nw = walls_.size(), nt = tools_.size();
+  for (const auto& kv : h) {
+    const uint32_t i = static_cast<uint32_t>(kv.first >> 32), j = static_cast<uint32_t>(kv.first & 0xffffffffu);
+    if (j >= 0xC0000000u) {
+      if (i < p_.size() && j - 0xC0000000u < nt) tool_shear_[i * nt + (j - 0xC0000000u)] = kv.second;
+    } else if (j >= 0x80000000u) {
+      if (i < p_.size() && j - 0x80000000u < nw) wall_shear_[i * nw + (j - 0x80000000u)] = kv.second;
+      if (i < p_.size() && j - 0x80000000u < nw) wall_held_[i * nw + (j - 0x80000000u)] = 1;
+    } else {
+      const long k = nl_->find(i, j);
+      if (k < 0) throw DemError("restore: a contact in the history is not a neighbour pair");
+      nl_->shear(static_cast<size_t>(k)) = kv.second;
+      nl_->held()[static_cast<size_t>(k)] = 1;
+    }
+  }
+}
+
+void Simulation::remapTopology(const std::vector<uint32_t>& to_new) {
+  moves_dirty_ = true;
+  std::vector<int32_t> clump_of(to_new.size(), -1);
+  for (size_t k = 0; k < to_new.size() && k < clump_of_.size(); ++k) clump_of[to_new[k]] = clump_of_[k];
+  clump_of_.swap(clump_of);
+  for (auto& c : clumps_) {
+    for (auto& m : c.members) m = to_new[m];
+  }
+  for (auto& b : bonds_) {  // i and j keep their sides: the bond state is signed from i
+    b.i = to_new[b.i];
+    b.j = to_new[b.j];
+  }
+}
+
+void Simulation::reorderByCell() {
+  buildNeighbors();
+  const std::vector<uint32_t> order = nl_->cellOrder();
+  const size_t n = p_.size();
+  if (order.size() != n) return;  // fewer than two particles: nothing to sort
+  std::vector<uint32_t> to_new(n);
+  for (size_t k = 0; k < n; ++k) to_new[order[k]] = static_cast<uint32_t>(k);
+  // Pair history by the new indices; walls' and tools' rows move with their particles.
+  History h;
+  const auto& pairs = nl_->pairs();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (nl_->shears()[k].isZero(0.0)) continue;
+    const uint32_t a = to_new[pairs[k].first], b = to_new[pairs[k].second];
+    h[pairKey(std::min(a, b), std::max(a, b))] = nl_->shears()[k];
+  }
+  auto rows = [&](auto& v, size_t width) {
+    auto w = v;
+    for (size_t k = 0; k < n; ++k) {
+      for (size_t c = 0; c < width; ++c) w[k * width + c] = v[order[k] * width + c];
+    }
+    v.swap(w);
+  };
+  sizeHistory();
+  rows(wall_shear_, walls_.size());
+  rows(wall_held_, walls_.size());
+  rows(tool_shear_, tools_.size());
+  rows(frozen_, 1);
+  p_.permute(order);
+  remapTopology(to_new);
+  makeNeighborList();
+  buildNeighbors();
+  applyHistory(h);
+}
+
+Simulation::History Simulation::history() const {
+  History h;
+  const auto& pairs = nl_->pairs();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (!nl_->shears()[k].isZero(0.0)) h[pairKey(pairs[k].first, pairs[k].second)] = nl_->shears()[k];
+  }
+  const size_t nw = walls_.size(), nt = tools_.size();
+  for (size_t i = 0; i < p_.size(); ++i) {
+    for (size_t w = 0; w < nw; ++w) {
+      const Vec3& v = wall_shear_[i * nw + w];
+      if (!v.isZero(0.0)) h[pairKey(static_cast<uint32_t>(i), 0x80000000u + static_cast<uint32_t>(w))] = v;
+    }
+    for (size_t t = 0; t < nt; ++t) {
+      const Vec3& v = tool_shear_[i * nt + t];
+      if (!v.isZero(0.0)) h[pairKey(static_cast<uint32_t>(i), 0xC0000000u + static_cast<uint32_t>(t))] = v;
+    }
+  }
+  return h;
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
