@@ -38,9 +38,16 @@ run:
   box_length: 0.1               # m, default 0.1: straw measuring boxes along the strip (from where the blades reach in to R short of the end of the pass; flatness lines likewise)
 timestep:
   rayleigh_fraction: 0.2        # 1, default 0.2 (dt = fraction x smallest Rayleigh time)
+  # dt: 0                       # s, default 0: a fixed time step instead of the Rayleigh fraction
+  max_speed: 100.0              # m/s, default 100: a particle faster than this is a blow-up
+  reorder_every: 1000           # steps, default 1000: sort the particles by cell (0: never)
+# active_region: {margin: 0.15, rest_speed: 0.01, update_every: 50}   # optional moving window:
+#   margin (m) around the rotor in x and y, rest_speed (m/s) above which particles outside stay
+#   active, update_every (steps); off when absent (see bench/README.md for its error)
 output:
   dir: results/dem/vrt          # default results/dem
   heightmap_cell: 0.01          # m, default 0.01
   surface_max_speed: 0.1        # m/s, default 0.1: soil faster than this after landing is in flight, not surface
   vtk_frames: 4                 # default 4 during the pass, plus the final frame
   progress_s: 2.0               # s of wall time between progress lines, default 2
+  checkpoint_every_s: 0.05      # s simulated, default 0.05: checkpoint.ckpt, kept as the last good one at a blow-up (0: off)

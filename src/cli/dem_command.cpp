@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <set>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -73,6 +75,33 @@ double flatnessMm(const dem::Heightmap& h, double x0, double x1, double y0, doub
   return ls.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(ls);
 }
 
+/// Refuses keys the scenario format does not have (a misspelt key would otherwise run on
+/// silently with its default), naming the file and the key.
+void checkKeys(const YAML::Node& sc, const std::string& file) {
+  static const std::map<std::string, std::set<std::string>> known = {
+      {"", {"materials", "seed", "bed", "settle", "straw", "tool", "run", "timestep", "output", "active_region"}},
+      {"bed", {"length", "width", "tilled_depth", "pan_depth", "radius_min", "radius_max", "tilled_porosity", "pan_porosity"}},
+      {"settle", {"ke_per_particle", "max_time", "straw_time"}},
+      {"straw", {"mass_per_area", "lengths", "diameter"}},
+      {"tool", {"urdf", "rotor", "radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm", "speed",
+                "depth", "start_x", "y"}},
+      {"run", {"distance", "land_s", "strip_width", "box_length"}},
+      {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
+      {"output", {"dir", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
+      {"active_region", {"margin", "rest_speed", "update_every"}}};
+  if (!sc.IsMap()) throw dem::DemError(file + ": a scenario is a map of sections");
+  for (const auto& kv : sc) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.at("").count(k)) throw dem::DemError(file + ": unknown key \"" + k + "\"");
+    if (k == "materials" || k == "seed") continue;
+    if (!kv.second.IsMap()) throw dem::DemError(file + ": \"" + k + "\" must be a map");
+    for (const auto& inner : kv.second) {
+      const std::string ik = inner.first.as<std::string>();
+      if (!known.at(k).count(ik)) throw dem::DemError(file + ": unknown key \"" + k + "." + ik + "\"");
+    }
+  }
+}
+
 struct RunOptions {
   std::string scenario, resume;
 };
@@ -85,6 +114,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   } catch (const YAML::Exception& e) {
     throw dem::DemError(file + ": " + e.what());
   }
+  checkKeys(sc, file);
   if (!sc["materials"]) throw dem::DemError(file + ": needs \"materials\" (a config/dem/materials_*.yaml)");
   std::string mpath = sc["materials"].as<std::string>();
   if (mpath[0] != '/') mpath = folderOf(file) + "/" + mpath;

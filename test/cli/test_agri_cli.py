@@ -321,6 +321,8 @@ class DemCli(Base):
         self.fails_with(["dem", "run", worse], "/nonexistent/m.yaml")
         num = self.path("num.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbed: {{length: wide}}\n")
         self.fails_with(["dem", "run", num], "bed.length must be a number")
+        typo = self.path("typo.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbed: {{lenght: 0.2}}\n")
+        self.fails_with(["dem", "run", typo], 'unknown key "bed.lenght"')
         # A tool from the URDF must not also be typed in; a rotor the URDF lacks is named.
         out = os.path.join(self.tmp, "u")
         with open(self.scenario(out)) as f:
