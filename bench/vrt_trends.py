@@ -89,8 +89,11 @@ def main():
            [("rpm", 1.2, float(n)) for n in a.rpms.split(",")]
     points = []
     t0 = time.time()
+    done = {}
     for k, (sweep, v, n) in enumerate(grid):
-        j = run_point(v, n, tmp)
+        if (v, n) not in done:  # the two sweeps share their centre point
+            done[(v, n)] = run_point(v, n, tmp)
+        j = done[(v, n)]
         y1, y2, inside = surfaces(v, n)
         points.append({"sweep": sweep, "speed_mps": v, "rpm": n,
                        "straw_cleaning_rate_percent": j["straw_cleaning_rate_percent"],

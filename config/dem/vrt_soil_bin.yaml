@@ -1,12 +1,12 @@
 # Reduced VRT soil bin (spec section 5) for `agri dem run`: one vertical rotor through a
 # short bin with straw. Units SI. Departures from the study (for minutes of run time on 2
-# cores): bin 0.55 x 0.25 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 20 mm instead of
+# cores): bin 0.55 x 0.45 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 20 mm instead of
 # 150 / 350 mm, blade depth 50 mm, 5 cm straw only.
 materials: materials_vrt.yaml   # material set, relative to this file (required)
 seed: 1                         # RNG seed of the bed and straw, default 1
 bed:
   length: 0.55                  # m along travel, default 0.4
-  width: 0.25                   # m, default 0.25
+  width: 0.45                   # m, default 0.25: the 250 mm strip plus 100 mm each side, so straw and soil thrown out of the strip land outside it
   tilled_depth: 0.06            # m, default 0.15
   pan_depth: 0.02               # m, default 0.03
   radius_min: 0.0045            # m, default 0.0045
@@ -30,7 +30,7 @@ tool:
   speed: 1.09                   # m/s, default 1.2
   depth: 0.05                   # m, default 0.15: below the mean surface
   start_x: -0.12                # m, default 0: rotor axis at the start (outside the bin: it enters from the end)
-  y: 0.125                      # m, default width / 2
+  y: 0.225                      # m, default width / 2
 run:
   distance: 0.55                # m travelled, default 0.3: the blades stop short of the far wall
   land_s: 0.1                   # s, default 0.1: the rotor is lifted clear and thrown soil and straw land before measuring

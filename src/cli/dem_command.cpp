@@ -102,6 +102,20 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
   }
 }
 
+/// Every straw as the segment between its end spheres' centres (for plots before/after).
+void writeStraw(const dem::Simulation& sim, const std::string& path) {
+  std::ofstream f(path);
+  f << "straw,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,mass_kg\n";
+  const auto& p = sim.particles();
+  for (size_t k = 0; k < sim.clumps().size(); ++k) {
+    const auto& c = sim.clumps()[k];
+    if (c.members.empty()) continue;
+    const uint32_t a = c.members.front(), b = c.members.back();
+    f << k << "," << p.x[a] << "," << p.y[a] << "," << p.z[a] << "," << p.x[b] << "," << p.y[b] << "," << p.z[b] << ","
+      << c.mass << "\n";
+  }
+}
+
 struct RunOptions {
   std::string scenario, resume;
 };
@@ -213,6 +227,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   }();
   const auto before = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan});
   writeHeightmap(before, dir + "/heightmap_before.csv");
+  writeStraw(sim, dir + "/straw_before.csv");
   // Straw boxes along the worked strip (the study's bins 600 mm apart; shorter here).
   std::vector<dem::Box> boxes;
   const double bx = num(sc["run"], "box_length", 0.1, file, "run");
@@ -306,6 +321,7 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   const double surface_v = num(out, "surface_max_speed", 0.1, file, "output");
   const auto after = dem::surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cell, {tilled, pan}, surface_v);
   writeHeightmap(after, dir + "/heightmap_after.csv");
+  writeStraw(sim, dir + "/straw_after.csv");
   dem::writeVtk(sim, dir + "/frame_final.vtk");
   dem::saveCheckpoint(sim, dir + "/final.ckpt");
   std::ofstream bcsv(dir + "/straw_boxes.csv");
@@ -382,6 +398,11 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   j["clods"] = d.size();
   j["soil_breakage_rate_percent"] = d.empty() ? 0.0 : quality::soilBreakageRate(d, m);
   j["surface_soil_burial_rate_percent_per_box"] = burial;
+  j["bin_m"] = {bed.length, bed.width, bed.tilled_depth + bed.pan_depth};
+  j["worked_x_m"] = {std::max(0.0, rotor.x0 + rotor.radius), std::min(bed.length, rotor.x0 + distance - rotor.radius)};
+  j["strip_y_m"] = {rotor.y - 0.5 * strip, rotor.y + 0.5 * strip};
+  j["forward_speed_mps"] = rotor.speed;
+  j["rotor_rpm"] = rotor.omega * 30.0 / M_PI;
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
   if (print) std::cout << j.dump(2) << "\n";
   return j;
