@@ -259,12 +259,35 @@ class DemCli(Base):
             self.assertTrue(math.isfinite(j[k]), k)
         self.assertGreater(j["n_straw"], 5)
         for f in ("heightmap_before.csv", "heightmap_after.csv", "tool.csv", "straw_boxes.csv", "tracer_boxes.csv",
+                  "straw_before.csv", "straw_after.csv",
                   "clods.csv", "frame_0.vtk", "frame_final.vtk", "summary.json", "final.ckpt"):
             self.assertTrue(os.path.getsize(os.path.join(out, f)) > 0, f)
         with open(os.path.join(out, "tool.csv")) as f:
             rows = list(csv.DictReader(f))
         self.assertGreater(len(rows), 50)
         self.assertTrue(any(abs(float(r["axis_torque_nm"])) > 0 for r in rows))  # the blades met soil
+        # The demo's soil-bin report on this run: the same numbers, both plots, the study beside.
+        rep = os.path.join(self.tmp, "report")
+        os.makedirs(rep)
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "scripts", "demo_dem_report.py"), out, rep],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(rep, "report.json")) as f:
+            rj = json.load(f)
+        self.assertEqual(rj["straw_cleaning_rate_percent"], j["straw_cleaning_rate_percent"])
+        self.assertEqual(rj["flatness_mm"], j["flatness_mm"])
+        for k in ("n_particles", "simulated_s", "wall_s"):
+            self.assertEqual(rj[k], j[k])
+        self.assertAlmostEqual(rj["study_straw_cleaning_rate_percent"]["measured"], (79.75 + 78.90 + 79.90) / 3)
+        self.assertIn("81.95", r.stdout)
+        for png in ("soil_heightmap.png", "straw_before_after.png"):
+            self.assertGreater(os.path.getsize(os.path.join(rep, png)), 1000)
+        with open(os.path.join(out, "straw_after.csv")) as f:
+            self.assertEqual(len(list(csv.DictReader(f))), j["n_straw"])
+        missing = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "scripts", "demo_dem_report.py"), rep, rep],
+                                 capture_output=True, text=True)
+        self.assertNotEqual(missing.returncode, 0)
+        self.assertIn("summary.json is missing", missing.stderr)
         # Tracer-layer masses per box; eq 15 recomputed here from them.
         with open(os.path.join(out, "tracer_boxes.csv")) as f:
             tr = list(csv.DictReader(f))
