@@ -97,7 +97,7 @@ def main():
         "| study, measured (mean of 3) | %.2f | %.2f |" % (mc, mf),
         "",
         "Departures from the study: see the header of config/dem/vrt_demo.yaml (a reduced bin:"
-        " 60 mm tilled layer, 50 mm blade depth, 0.55 x 0.25 m); why the values differ: bench/README.md (vrt_trends).",
+        " 60 mm tilled layer, 50 mm blade depth); why the values differ: bench/README.md (vrt_trends).",
         "",
         "![surface](soil_heightmap.png) ![straw](straw_before_after.png)",
         "",
