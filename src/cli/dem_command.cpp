@@ -85,7 +85,7 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"straw", {"mass_per_area", "lengths", "diameter"}},
       {"tool", {"urdf", "rotor", "radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm", "speed",
                 "depth", "start_x", "y"}},
-      {"run", {"distance", "land_s", "strip_width", "box_length"}},
+      {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry"}},
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
       {"output", {"dir", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
       {"active_region", {"margin", "rest_speed", "update_every"}}};
@@ -240,6 +240,15 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   // The rotor: blades are boxes whose outer edge lies at the tip radius.
   rotor.z_bottom = mean_surface - depth;
   sim.addTool(rotor.mesh);
+  // The rotor enters through the bin's open start: the x = 0 end wall goes before the pass
+  // (a blade sweeping through a wall would crush the soil against it). Moved far off rather
+  // than removed, so the walls keep their indices.
+  const bool open_entry = num(sc["run"], "open_entry", 1.0, file, "run") != 0.0;
+  if (open_entry) {
+    for (auto& w : sim.walls()) {
+      if (w.normal.x() > 0.99 && std::abs(w.point.x()) < 1e-12) w.point.x() = -1e3;
+    }
+  }
   const double t_pass0 = sim.time();
   rotor.place(0.0);
   sim.initialise();
