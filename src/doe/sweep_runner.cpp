@@ -8,11 +8,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "agri_machine_stack/doe/model_terms.hpp"
 
@@ -80,8 +82,20 @@ pid_t spawnPoint(const SweepOptions& o, const SweepPoint& p) {
   const std::string log = dir + "/log.txt";
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  // Each point gets its share of the cores: OpenMP threads that spin-wait on an
+  // oversubscribed machine slow a DEM point down many times over. A user's own
+  // OMP_NUM_THREADS is kept.
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e != nullptr; ++e) env_text.emplace_back(*e);
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) {
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    env_text.push_back("OMP_NUM_THREADS=" + std::to_string(std::max(1, cores / o.jobs)));
+  }
+  std::vector<char*> envp;
+  for (auto& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, o.executable.c_str(), &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, o.executable.c_str(), &fa, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw DoeError(o.executable + ": cannot start (" + std::to_string(rc) + ")");
   return pid;
