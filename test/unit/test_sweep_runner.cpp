@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
+#include <thread>
 
 #include "agri_machine_stack/doe/model_terms.hpp"
 #include "agri_machine_stack/doe/sweep_runner.hpp"
@@ -22,7 +25,15 @@ if [ "$x" = "3" ]; then echo "x = 3 is not allowed" >&2; exit 3; fi
 y=$(awk "BEGIN{print 2*$x+1}")
 printf '{"status": "ok", "responses": {"y": %s}}\n' "$y" > "$out"
 echo "end $(date +%s.%N)" >> "$dir/span"
+echo "${OMP_NUM_THREADS:-unset}" > "$dir/threads"
 )SH";
+
+std::string pointThreads(const std::string& work, int point) {
+  std::ifstream f(work + "/point_" + std::to_string(point) + "/threads");
+  std::string s;
+  f >> s;
+  return s;
+}
 
 /// (start, end) of a point's run, as the stand-in program logged them.
 std::pair<double, double> span(const std::string& work, int point) {
@@ -105,4 +116,31 @@ TEST(SweepRunner, BadDesigns) {
   EXPECT_THROW(doe::readSweepPoints(io::readCsv(dir + "/empty.csv"), o), doe::DoeError);
   o.jobs = 0;
   EXPECT_THROW(doe::runSweep({}, o, false), doe::DoeError);
+}
+
+TEST(SweepRunner, EachPointGetsItsShareOfTheCores) {
+  const std::string dir = setup("sweep_threads");
+  doe::SweepOptions o;
+  o.scenario = dir + "/scenario.yaml";
+  o.work_dir = dir + "/work";
+  o.executable = dir + "/fake.sh";
+  const auto pts = doe::readSweepPoints(io::readCsv(dir + "/design.csv"), o);
+  const char* user = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = user ? user : "";
+  unsetenv("OMP_NUM_THREADS");
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.jobs = 1;
+  doe::runSweep({pts[0]}, o, false);
+  EXPECT_EQ(pointThreads(o.work_dir, 1), std::to_string(cores));
+  o.jobs = 2 * cores;  // more jobs than cores: still one thread each, never zero
+  doe::runSweep({pts[1]}, o, false);
+  EXPECT_EQ(pointThreads(o.work_dir, 2), "1");
+  setenv("OMP_NUM_THREADS", "7", 1);  // the user's own setting is kept
+  doe::runSweep({pts[3]}, o, false);
+  EXPECT_EQ(pointThreads(o.work_dir, 4), "7");
+  if (user) {
+    setenv("OMP_NUM_THREADS", saved.c_str(), 1);
+  } else {
+    unsetenv("OMP_NUM_THREADS");
+  }
 }
