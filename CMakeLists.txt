@@ -74,7 +74,9 @@ add_library(ams_core
   src/dem/urdf_tool.cpp
   src/dem/active_region.cpp
   src/dem/materials_yaml.cpp
-  src/dem/soil_bin.cpp)
+  src/dem/soil_bin.cpp
+  src/dem/soil_bin_run.cpp
+  src/dem/bin_rotor.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
@@ -108,7 +110,7 @@ endforeach()
 # ---- command line -------------------------------------------------------------------------
 add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
   src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp
-  src/cli/bag_command.cpp src/cli/dem_command.cpp src/cli/dem_rotor.cpp)
+  src/cli/bag_command.cpp src/cli/dem_command.cpp)
 target_include_directories(agri PRIVATE include)
 target_link_libraries(agri ams_core CLI11::CLI11 ${catkin_LIBRARIES})
 target_include_directories(agri SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

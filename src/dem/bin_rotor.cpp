@@ -1,4 +1,4 @@
-#include "agri_machine_stack/cli/dem_rotor.hpp"
+#include "agri_machine_stack/dem/bin_rotor.hpp"
 
 #include <cmath>
 
@@ -6,7 +6,7 @@
 #include "agri_machine_stack/machine/machine_description.hpp"
 
 namespace agri_machine_stack {
-namespace cli {
+namespace dem {
 namespace {
 
 double num(const YAML::Node& n, const char* key, double def, const std::string& file) {
@@ -14,41 +14,53 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
   try {
     return n[key].as<double>();
   } catch (const YAML::Exception&) {
-    throw dem::DemError(file + ": tool." + key + " must be a number");
+    throw DemError(file + ": tool." + key + " must be a number");
   }
 }
 
 }  // namespace
 
-void DemRotor::place(double t) const {
-  const dem::Vec3 a_world = orientation * axis;
+void BinRotor::place(double t) const {
+  const Vec3 a_world = orientation * axis;
   if (t > lift_after) {  // out of the bin, at rest
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = Eigen::AngleAxisd(omega * lift_after, a_world).toRotationMatrix() * orientation;
-    pose.translation() = dem::Vec3(x0 + speed * lift_after, y, z_bottom - bottom + 1.0);
-    mesh->setMotion(pose, dem::Vec3::Zero(), dem::Vec3::Zero());
+    pose.translation() = Vec3(x0 + speed * lift_after, y, z_bottom - bottom + 1.0);
+    mesh->setMotion(pose, Vec3::Zero(), Vec3::Zero());
     mesh->setAxis(pose.translation(), a_world);
     return;
   }
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = Eigen::AngleAxisd(omega * t, a_world).toRotationMatrix() * orientation;
-  pose.translation() = dem::Vec3(x0 + speed * t, y, z_bottom - bottom);
-  mesh->setMotion(pose, dem::Vec3(speed, 0, 0), omega * a_world);
+  pose.translation() = Vec3(x0 + speed * t, y, z_bottom - bottom);
+  mesh->setMotion(pose, Vec3(speed, 0, 0), omega * a_world);
   mesh->setAxis(pose.translation(), a_world);
 }
 
-DemRotor makeDemRotor(const YAML::Node& tl, const std::string& file, const std::string& folder, double bed_width,
+void BinRotor::setPose(const Eigen::Isometry3d& pose, const Vec3& v, const Vec3& w) const {
+  mesh->setMotion(pose, v, w);
+  mesh->setAxis(pose.translation(), pose.linear() * axis);
+}
+
+void BinRotor::lift() const {
+  Eigen::Isometry3d pose = mesh->pose();
+  pose.translation().z() += 1.0;
+  mesh->setMotion(pose, Vec3::Zero(), Vec3::Zero());
+  mesh->setAxis(pose.translation(), pose.linear() * axis);
+}
+
+BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::string& folder, double bed_width,
                       int species) {
-  DemRotor r;
+  BinRotor r;
   r.omega = num(tl, "rpm", 240.0, file) * M_PI / 30.0;
   r.speed = num(tl, "speed", 1.2, file);
   r.x0 = num(tl, "start_x", 0.0, file);
   r.y = num(tl, "y", 0.5 * bed_width, file);
-  std::vector<dem::Triangle> tris;
+  std::vector<Triangle> tris;
   if (tl && tl["urdf"]) {
     for (const char* typed : {"radius", "blades", "blade_height", "blade_thickness", "blade_width"}) {
       if (tl[typed]) {
-        throw dem::DemError(file + ": tool." + typed + " is given by the URDF (tool.urdf); remove it");
+        throw DemError(file + ": tool." + typed + " is given by the URDF (tool.urdf); remove it");
       }
     }
     std::string path = tl["urdf"].as<std::string>();
@@ -59,11 +71,11 @@ DemRotor makeDemRotor(const YAML::Node& tl, const std::string& file, const std::
     for (const auto& g : impl.rotors) {
       if (g.link == link) rg = &g;
     }
-    if (!rg) throw dem::DemError(file + ": tool.rotor \"" + link + "\" is not a rotor link of " + path);
-    dem::UrdfMeshOptions mo;
+    if (!rg) throw DemError(file + ": tool.rotor \"" + link + "\" is not a rotor link of " + path);
+    UrdfMeshOptions mo;
     mo.package_root = path.substr(0, path.find_last_of('/')) + "/..";  // <package>/urdf/x.urdf
     mo.fixed_children = true;
-    tris = dem::urdfCollisionMesh(path, link, mo);
+    tris = urdfCollisionMesh(path, link, mo);
     r.axis = rg->axis;
     r.orientation = rg->implement_to_rotor.linear();
     r.radius = rg->radius;
@@ -75,30 +87,30 @@ DemRotor makeDemRotor(const YAML::Node& tl, const std::string& file, const std::
     const double h = num(tl, "blade_height", 0.23, file), th = num(tl, "blade_thickness", 0.02, file),
                  bw = num(tl, "blade_width", 0.06, file);
     if (n < 1 || !(r.radius > 0) || !(h > 0) || !(th > 0) || !(bw > 0) || bw > r.radius) {
-      throw dem::DemError(file + ": tool needs blades >= 1 and radius, blade sizes > 0 (blade_width <= radius)");
+      throw DemError(file + ": tool needs blades >= 1 and radius, blade sizes > 0 (blade_width <= radius)");
     }
     for (int k = 0; k < n; ++k) {
-      const Eigen::AngleAxisd turn(2 * M_PI * k / n, dem::Vec3::UnitZ());
-      for (dem::Triangle t : dem::boxMesh(dem::Vec3(bw, th, h))) {
-        for (dem::Vec3* v : {&t.a, &t.b, &t.c}) *v = turn * (*v + dem::Vec3(r.radius - 0.5 * bw, 0, 0.5 * h));
+      const Eigen::AngleAxisd turn(2 * M_PI * k / n, Vec3::UnitZ());
+      for (Triangle t : boxMesh(Vec3(bw, th, h))) {
+        for (Vec3* v : {&t.a, &t.b, &t.c}) *v = turn * (*v + Vec3(r.radius - 0.5 * bw, 0, 0.5 * h));
         tris.push_back(t);
       }
     }
     r.source = "typed-in plates (" + std::to_string(n) + ")";
   }
-  if (!(r.speed > 0)) throw dem::DemError(file + ": tool.speed must be > 0 m/s");
+  if (!(r.speed > 0)) throw DemError(file + ": tool.speed must be > 0 m/s");
   // The blades' lowest point below the rotor frame origin (on the axis): for a vertical axis
   // the mesh's lowest point, which turning keeps; otherwise the tip circle's, -radius.
   const bool vertical = std::abs((r.orientation * r.axis).z()) > 0.9;
   r.bottom = vertical ? 1e9 : -r.radius;
   for (const auto& t : tris) {
-    for (const dem::Vec3* v : {&t.a, &t.b, &t.c}) {
+    for (const Vec3* v : {&t.a, &t.b, &t.c}) {
       if (vertical) r.bottom = std::min(r.bottom, (r.orientation * *v).z());
     }
   }
-  r.mesh = std::make_shared<dem::ToolMesh>("rotor", tris, species);
+  r.mesh = std::make_shared<ToolMesh>("rotor", tris, species);
   return r;
 }
 
-}  // namespace cli
+}  // namespace dem
 }  // namespace agri_machine_stack

@@ -1,4 +1,4 @@
-// The rotor `agri dem run` drives through the bin: its blades as one kinematic tool, either
+// The rotor a soil-bin run drives through the bin: its blades as one kinematic tool, either
 // from the implement URDF's collision geometry (tool.urdf + tool.rotor: radius, blades and
 // phases come from the URDF, nothing is typed twice) or, for experiments, typed-in plates.
 #pragma once
@@ -11,11 +11,11 @@
 #include "agri_machine_stack/dem/simulation.hpp"
 
 namespace agri_machine_stack {
-namespace cli {
+namespace dem {
 
-struct DemRotor {
-  std::shared_ptr<dem::ToolMesh> mesh;  ///< every blade, in the rotor frame
-  dem::Vec3 axis = dem::Vec3::UnitZ();  ///< rotor axis in the rotor frame (URDF <axis>)
+struct BinRotor {
+  std::shared_ptr<ToolMesh> mesh;  ///< every blade, in the rotor frame
+  Vec3 axis = Vec3::UnitZ();  ///< rotor axis in the rotor frame (URDF <axis>)
   Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< rotor frame in the bin
   double radius = 0.1;   ///< tip radius (m)
   double bottom = 0.0;   ///< lowest mesh point in the rotor frame's vertical (m)
@@ -25,11 +25,16 @@ struct DemRotor {
   /// Pose and twist at time t of the pass: the axis at (x0 + speed t, y), the blades'
   /// lowest point at z_bottom, turned omega t about the axis.
   void place(double t) const;
+  /// Pose of the rotor frame in the bin with its twist (linear velocity of the frame origin
+  /// and angular velocity, both in the bin frame): a pose from outside (tf).
+  void setPose(const Eigen::Isometry3d& pose, const Vec3& v, const Vec3& w) const;
+  /// Stands the rotor 1 m above its current pose, at rest (out of the soil).
+  void lift() const;
 };
 
 /// Reads the scenario's `tool` map; `file` names errors, `folder` resolves tool.urdf.
-DemRotor makeDemRotor(const YAML::Node& tool, const std::string& file, const std::string& folder,
+BinRotor makeBinRotor(const YAML::Node& tool, const std::string& file, const std::string& folder,
                       double bed_width, int tool_species);
 
-}  // namespace cli
+}  // namespace dem
 }  // namespace agri_machine_stack

@@ -1,0 +1,118 @@
+// One soil-bin pass as a scenario file describes it (config/dem/*.yaml): the bed generated
+// and settled, straw laid, the rotor added, and the bin's measurements after the pass
+// (surface heightmap, straw boxes, tracer layers, clods, flatness). ROS-free: `agri dem run`
+// drives the rotor by the scenario's own speed and rotor speed, dem_soil_node drives it from
+// tf. Both share this class so that a scenario means the same in both.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agri_machine_stack/dem/bin_rotor.hpp"
+#include "agri_machine_stack/dem/materials_yaml.hpp"
+#include "agri_machine_stack/dem/soil_bin.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+/// The scenario's numbers (keys and defaults: config/dem/vrt_soil_bin.yaml).
+struct SoilBinConfig {
+  std::string file, folder, materials;
+  SimulationOptions sim;
+  ActiveRegionOptions window;
+  BedSpec bed;
+  double settle_ke = 1e-8, settle_max = 0.4, straw_time = 0.15;
+  bool has_straw = false;
+  StrawSpec straw;
+  YAML::Node tool;
+  double depth = 0.15, distance = 0.3, strip_width = 0.25, box_length = 0.1, land_s = 0.1;
+  bool open_entry = true;
+  std::string dir = "results/dem";
+  double heightmap_cell = 0.01, surface_max_speed = 0.1, progress_s = 2.0, checkpoint_every_s = 0.05;
+  int vtk_frames = 4;
+};
+
+/// Reads and checks a scenario file: unknown keys, non-numbers and out-of-range values
+/// throw DemError naming the file and the key.
+SoilBinConfig loadSoilBinConfig(const std::string& file);
+
+/// The measurements of the bin at one moment (after the pass: the report's figures).
+struct SoilBinResults {
+  Heightmap surface;
+  std::vector<double> straw_after;        ///< straw per box
+  std::optional<double> cleaning_percent; ///< VRT eq (7) over the boxes; none without straw
+  double flatness_mm = 0.0;               ///< VRT eq (8) over the worked strip's lines
+  int flatness_lines = 0;
+  std::vector<std::vector<double>> profiles;  ///< the transverse lines' heights (m)
+  std::vector<double> profile_x;          ///< x of each line (m)
+  std::vector<double> clod_d, clod_m;     ///< clod diameters (m) and masses (kg)
+  std::vector<std::array<std::array<double, 3>, 3>> tracer_mass;  ///< [box][layer][third] (kg)
+  nlohmann::json burial;                  ///< PLOW eq (15) per box (null: no layer-0 soil)
+};
+
+class SoilBinRun {
+ public:
+  explicit SoilBinRun(SoilBinConfig cfg);
+
+  /// Generates and settles the bed, marks the tracer sublayers, lays and settles the straw,
+  /// records the surface and straw before the pass, adds the rotor (its lowest blade point
+  /// `depth` below the mean surface, at pass time 0) and opens the entry wall.
+  void prepare();
+
+  Simulation& sim() { return *sim_; }
+  const Simulation& sim() const { return *sim_; }
+  BinRotor& rotor() { return rotor_; }
+  const SoilBinConfig& config() const { return cfg_; }
+  const MaterialTable& materials() const { return mat_; }
+  const BedInfo& bed() const { return info_; }
+  double passStart() const { return t_pass0_; }
+  double settleTime() const { return settle_time_; }
+  size_t strawCount() const { return n_straw_; }
+  double meanSurface() const { return mean_surface_; }
+  const Heightmap& surfaceBefore() const { return before_; }
+  const std::vector<Box>& boxes() const { return boxes_; }
+  const std::vector<double>& strawBefore() const { return straw_before_; }
+  /// x range of the worked length (from where the blades first reach in to where they are
+  /// at the end of the pass) and y range of the strip.
+  std::pair<double, double> workedX() const;
+  std::pair<double, double> stripY() const;
+
+  /// Surface now; soil faster than max_speed (m/s) is in flight and left out.
+  Heightmap surface(double max_speed) const;
+  /// Straw per measuring box now.
+  std::vector<double> strawNow() const;
+  /// Every measurement at this moment.
+  SoilBinResults measure() const;
+  /// The summary's bin and measurement fields (the caller adds timing and tool figures).
+  nlohmann::json summary(const SoilBinResults& r) const;
+  /// heightmap_before/after.csv, straw_before/after.csv, straw_boxes.csv,
+  /// tracer_boxes.csv and clods.csv in `dir`.
+  void writeBefore(const std::string& dir) const;
+  void writeAfter(const SoilBinResults& r, const std::string& dir) const;
+
+ private:
+  SoilBinConfig cfg_;
+  MaterialTable mat_;
+  std::unique_ptr<Simulation> sim_;
+  BinRotor rotor_;
+  BedInfo info_;
+  int tilled_ = -1, pan_ = -1, tool_ = -1, straw_ = -1;
+  std::vector<int> tracer_;  ///< by particle id: 0 = the settled tilled layer's top third
+  double tilled_top_ = 0.0, mean_surface_ = 0.0, settle_time_ = 0.0, t_pass0_ = 0.0;
+  size_t n_straw_ = 0;
+  Heightmap before_;
+  std::vector<Box> boxes_;
+  std::vector<double> straw_before_;
+};
+
+/// Writes a heightmap as x_m,y_m,z_m rows (empty cells blank).
+void writeHeightmapCsv(const Heightmap& h, const std::string& path);
+
+}  // namespace dem
+}  // namespace agri_machine_stack

@@ -1,0 +1,365 @@
+#include "agri_machine_stack/dem/soil_bin_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "agri_machine_stack/quality/seedbed_indices.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+namespace {
+
+std::string folderOf(const std::string& p) {
+  const auto s = p.find_last_of('/');
+  return s == std::string::npos ? "." : p.substr(0, s);
+}
+
+double num(const YAML::Node& n, const char* key, double def, const std::string& file, const std::string& where) {
+  if (!n || !n[key]) return def;
+  try {
+    return n[key].as<double>();
+  } catch (const YAML::Exception&) {
+    throw DemError(file + ": " + where + "." + key + " must be a number");
+  }
+}
+
+/// Refuses keys the scenario format does not have (a misspelt key would otherwise run on
+/// silently with its default), naming the file and the key.
+void checkKeys(const YAML::Node& sc, const std::string& file) {
+  static const std::map<std::string, std::set<std::string>> known = {
+      {"", {"materials", "seed", "bed", "settle", "straw", "tool", "run", "timestep", "output", "active_region"}},
+      {"bed", {"length", "width", "tilled_depth", "pan_depth", "radius_min", "radius_max", "tilled_porosity", "pan_porosity"}},
+      {"settle", {"ke_per_particle", "max_time", "straw_time"}},
+      {"straw", {"mass_per_area", "lengths", "diameter"}},
+      {"tool", {"urdf", "rotor", "radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm", "speed",
+                "depth", "start_x", "y"}},
+      {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry"}},
+      {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
+      {"output", {"dir", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
+      {"active_region", {"margin", "rest_speed", "update_every"}}};
+  if (!sc.IsMap()) throw DemError(file + ": a scenario is a map of sections");
+  for (const auto& kv : sc) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known.at("").count(k)) throw DemError(file + ": unknown key \"" + k + "\"");
+    if (k == "materials" || k == "seed") continue;
+    if (!kv.second.IsMap()) throw DemError(file + ": \"" + k + "\" must be a map");
+    for (const auto& inner : kv.second) {
+      const std::string ik = inner.first.as<std::string>();
+      if (!known.at(k).count(ik)) throw DemError(file + ": unknown key \"" + k + "." + ik + "\"");
+    }
+  }
+}
+
+/// Every straw as the segment between its end spheres' centres (for plots before/after).
+void writeStraw(const Simulation& sim, const std::string& path) {
+  std::ofstream f(path);
+  f << "straw,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,mass_kg\n";
+  const auto& p = sim.particles();
+  for (size_t k = 0; k < sim.clumps().size(); ++k) {
+    const auto& c = sim.clumps()[k];
+    if (c.members.empty()) continue;
+    const uint32_t a = c.members.front(), b = c.members.back();
+    f << k << "," << p.x[a] << "," << p.y[a] << "," << p.z[a] << "," << p.x[b] << "," << p.y[b] << "," << p.z[b] << ","
+      << c.mass << "\n";
+  }
+}
+
+}  // namespace
+
+SoilBinConfig loadSoilBinConfig(const std::string& file) {
+  YAML::Node sc;
+  try {
+    sc = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw DemError(file + ": " + e.what());
+  }
+  checkKeys(sc, file);
+  SoilBinConfig c;
+  c.file = file;
+  c.folder = folderOf(file);
+  if (!sc["materials"]) throw DemError(file + ": needs \"materials\" (a config/dem/materials_*.yaml)");
+  c.materials = sc["materials"].as<std::string>();
+  if (c.materials[0] != '/') c.materials = c.folder + "/" + c.materials;
+  const YAML::Node ts = sc["timestep"];
+  c.sim.rayleigh_fraction = num(ts, "rayleigh_fraction", 0.2, file, "timestep");
+  c.sim.dt = num(ts, "dt", 0.0, file, "timestep");
+  c.sim.max_speed = num(ts, "max_speed", c.sim.max_speed, file, "timestep");
+  c.sim.reorder_every = static_cast<long>(num(ts, "reorder_every", static_cast<double>(c.sim.reorder_every), file, "timestep"));
+  if (!(c.sim.max_speed > 0) || c.sim.reorder_every < 0) {
+    throw DemError(file + ": timestep.max_speed must be > 0 and reorder_every >= 0");
+  }
+  // The active region applies to the pass only: the bed settles everywhere first.
+  if (const YAML::Node ar = sc["active_region"]) {
+    c.window.enabled = true;
+    c.window.margin = num(ar, "margin", c.window.margin, file, "active_region");
+    c.window.rest_speed = num(ar, "rest_speed", c.window.rest_speed, file, "active_region");
+    c.window.update_every = static_cast<long>(num(ar, "update_every", static_cast<double>(c.window.update_every), file, "active_region"));
+    if (!(c.window.margin > 0) || !(c.window.rest_speed >= 0) || c.window.update_every < 1) {
+      throw DemError(file + ": active_region needs margin > 0 m, rest_speed >= 0 m/s, update_every >= 1");
+    }
+  }
+  const YAML::Node b = sc["bed"];
+  BedSpec& bed = c.bed;
+  bed.length = num(b, "length", bed.length, file, "bed");
+  bed.width = num(b, "width", bed.width, file, "bed");
+  bed.tilled_depth = num(b, "tilled_depth", bed.tilled_depth, file, "bed");
+  bed.pan_depth = num(b, "pan_depth", bed.pan_depth, file, "bed");
+  bed.radius_min = num(b, "radius_min", bed.radius_min, file, "bed");
+  bed.radius_max = num(b, "radius_max", bed.radius_max, file, "bed");
+  bed.tilled_porosity = num(b, "tilled_porosity", bed.tilled_porosity, file, "bed");
+  bed.pan_porosity = num(b, "pan_porosity", bed.pan_porosity, file, "bed");
+  bed.seed = static_cast<uint64_t>(num(sc, "seed", 1, file, "scenario"));
+  const YAML::Node st = sc["settle"];
+  c.settle_ke = num(st, "ke_per_particle", c.settle_ke, file, "settle");
+  c.settle_max = num(st, "max_time", c.settle_max, file, "settle");
+  c.straw_time = num(st, "straw_time", c.straw_time, file, "settle");
+  if (const YAML::Node sw = sc["straw"]) {
+    c.has_straw = true;
+    c.straw.mass_per_area = num(sw, "mass_per_area", c.straw.mass_per_area, file, "straw");
+    if (sw["lengths"]) c.straw.lengths = sw["lengths"].as<std::vector<double>>();
+    c.straw.diameter = num(sw, "diameter", c.straw.diameter, file, "straw");
+    c.straw.x1 = bed.length;
+    c.straw.y1 = bed.width;
+    c.straw.seed = bed.seed + 1;
+  }
+  c.tool = sc["tool"];
+  c.depth = num(c.tool, "depth", c.depth, file, "tool");
+  const YAML::Node run = sc["run"];
+  c.distance = num(run, "distance", c.distance, file, "run");
+  c.strip_width = num(run, "strip_width", c.strip_width, file, "run");
+  c.box_length = num(run, "box_length", c.box_length, file, "run");
+  c.land_s = num(run, "land_s", c.land_s, file, "run");
+  c.open_entry = num(run, "open_entry", 1.0, file, "run") != 0.0;
+  if (!(c.distance > 0)) throw DemError(file + ": run.distance must be > 0 m");
+  if (!(c.land_s >= 0)) throw DemError(file + ": run.land_s must be >= 0 s");
+  const YAML::Node out = sc["output"];
+  if (out && out["dir"]) c.dir = out["dir"].as<std::string>();
+  c.heightmap_cell = num(out, "heightmap_cell", c.heightmap_cell, file, "output");
+  c.surface_max_speed = num(out, "surface_max_speed", c.surface_max_speed, file, "output");
+  c.vtk_frames = static_cast<int>(num(out, "vtk_frames", c.vtk_frames, file, "output"));
+  c.progress_s = num(out, "progress_s", c.progress_s, file, "output");
+  c.checkpoint_every_s = num(out, "checkpoint_every_s", c.checkpoint_every_s, file, "output");
+  return c;
+}
+
+SoilBinRun::SoilBinRun(SoilBinConfig cfg) : cfg_(std::move(cfg)), mat_(loadMaterials(cfg_.materials)) {
+  tilled_ = mat_.index("tilled");
+  pan_ = mat_.index("pan");
+  tool_ = mat_.index("tool");
+  if (cfg_.has_straw) straw_ = mat_.index("straw");
+  sim_ = std::make_unique<Simulation>(mat_, cfg_.sim);
+  info_ = generateBed(*sim_, cfg_.bed, tilled_, pan_, tool_);
+  rotor_ = makeBinRotor(cfg_.tool, cfg_.file, cfg_.folder, cfg_.bed.width, tool_);
+}
+
+void SoilBinRun::prepare() {
+  Simulation& sim = *sim_;
+  sim.initialise();
+  std::cerr << "[dem] " << sim.particles().size() << " particles, dt = " << sim.dt() << " s; settling\n";
+  settle_time_ = settle(sim, cfg_.settle_ke, cfg_.settle_max);
+  // Tracer sublayers of the settled tilled layer (PLOW eq 15): 0 = the top third. Particles
+  // are found by id: the engine sorts its arrays by cell now and then.
+  const auto& p = sim.particles();
+  tracer_.assign(p.size(), -1);
+  auto inBed = [&](size_t i) { return p.id[i] >= info_.first && p.id[i] < info_.first + info_.count; };
+  double tilled_bottom = 1e9;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!inBed(i) || p.species[i] != tilled_) continue;
+    tilled_top_ = std::max(tilled_top_, p.z[i]);
+    tilled_bottom = std::min(tilled_bottom, p.z[i]);
+  }
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!inBed(i) || p.species[i] != tilled_) continue;
+    const double f = (tilled_top_ - p.z[i]) / std::max(1e-9, tilled_top_ - tilled_bottom);
+    tracer_[p.id[i]] = std::min(2, static_cast<int>(3.0 * f));
+  }
+  if (cfg_.has_straw) {
+    n_straw_ = layStraw(sim, cfg_.straw, straw_);
+    sim.initialise();
+    settle_time_ += settle(sim, cfg_.settle_ke, cfg_.straw_time);
+  }
+  const BedSpec& bed = cfg_.bed;
+  before_ = surfaceHeightmap(sim, 0, bed.length, 0, bed.width, cfg_.heightmap_cell, {tilled_, pan_});
+  double s = 0, top = 0;
+  int n = 0;
+  for (size_t c = 0; c < before_.height.size(); ++c) {
+    if (before_.valid[c]) {
+      s += before_.height[c];
+      ++n;
+    }
+  }
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (inBed(i)) top = std::max(top, p.z[i] + p.radius[i]);
+  }
+  mean_surface_ = n ? s / n : top;
+  // Straw boxes along the worked strip (the study's bins 600 mm apart; shorter here).
+  const auto wx = workedX();
+  const auto sy = stripY();
+  for (double x = wx.first; x + cfg_.box_length <= wx.second; x += cfg_.box_length) {
+    boxes_.push_back({x, x + cfg_.box_length, sy.first, sy.second, -1.0, 10.0});
+  }
+  straw_before_ = strawNow();
+  rotor_.z_bottom = mean_surface_ - cfg_.depth;
+  sim.addTool(rotor_.mesh);
+  // The rotor enters through the bin's open start: the x = 0 end wall goes before the pass
+  // (a blade sweeping through a wall would crush the soil against it). Moved far off rather
+  // than removed, so the walls keep their indices.
+  if (cfg_.open_entry) {
+    for (auto& w : sim.walls()) {
+      if (w.normal.x() > 0.99 && std::abs(w.point.x()) < 1e-12) w.point.x() = -1e3;
+    }
+  }
+  t_pass0_ = sim.time();
+  rotor_.place(0.0);
+  sim.initialise();
+  if (cfg_.window.enabled) sim.setActiveRegion(cfg_.window);
+}
+
+std::pair<double, double> SoilBinRun::workedX() const {
+  return {std::max(0.0, rotor_.x0 + rotor_.radius), std::min(cfg_.bed.length, rotor_.x0 + cfg_.distance - rotor_.radius)};
+}
+
+std::pair<double, double> SoilBinRun::stripY() const {
+  return {rotor_.y - 0.5 * cfg_.strip_width, rotor_.y + 0.5 * cfg_.strip_width};
+}
+
+Heightmap SoilBinRun::surface(double max_speed) const {
+  return surfaceHeightmap(*sim_, 0, cfg_.bed.length, 0, cfg_.bed.width, cfg_.heightmap_cell, {tilled_, pan_}, max_speed);
+}
+
+std::vector<double> SoilBinRun::strawNow() const {
+  std::vector<double> n;
+  for (const auto& b : boxes_) n.push_back(static_cast<double>(strawInBox(*sim_, b).first));
+  return n;
+}
+
+SoilBinResults SoilBinRun::measure() const {
+  SoilBinResults r;
+  r.surface = surface(cfg_.surface_max_speed);
+  r.straw_after = strawNow();
+  try {
+    r.cleaning_percent = quality::strawCleaningRate(straw_before_, r.straw_after);
+  } catch (const quality::QualityError&) {
+  }
+  // Transverse lines (along y) of the surface over the worked length and the strip.
+  const Heightmap& h = r.surface;
+  const auto wx = workedX();
+  const auto sy = stripY();
+  for (int i = 0; i < h.nx; ++i) {
+    const double x = h.x0 + (i + 0.5) * h.cell;
+    if (x < wx.first || x > wx.second) continue;
+    std::vector<double> l;
+    for (int j = 0; j < h.ny; ++j) {
+      const double y = h.y0 + (j + 0.5) * h.cell;
+      const size_t c = static_cast<size_t>(j) * h.nx + i;
+      if (y >= sy.first && y <= sy.second && h.valid[c]) l.push_back(h.height[c]);
+    }
+    if (l.size() >= 2) {
+      r.profiles.push_back(l);
+      r.profile_x.push_back(x);
+    }
+  }
+  r.flatness_lines = static_cast<int>(r.profiles.size());
+  r.flatness_mm = r.profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(r.profiles);
+  // Tracer-layer masses per box: for each tracer sublayer (0 = the settled tilled layer's
+  // top third), its mass in the top, middle and bottom third of the box depth (floor to the
+  // settled tilled top). Surface-soil burial (PLOW eq 15): layer 0 in the bottom third over
+  // all of layer 0 in the box.
+  const auto& p = sim_->particles();
+  r.burial = nlohmann::json::array();
+  for (const auto& box : boxes_) {
+    std::array<std::array<double, 3>, 3> mass{};
+    for (size_t i = 0; i < p.size(); ++i) {
+      const uint32_t id = p.id[i];
+      if (id >= tracer_.size() || tracer_[id] < 0) continue;
+      const Vec3 x = p.position(i);
+      if (!box.contains(x)) continue;
+      const int third = x.z() < tilled_top_ / 3.0 ? 2 : (x.z() < 2.0 * tilled_top_ / 3.0 ? 1 : 0);
+      mass[tracer_[id]][third] += p.mass[i];
+    }
+    r.tracer_mass.push_back(mass);
+    const double total = mass[0][0] + mass[0][1] + mass[0][2];
+    r.burial.push_back(total > 0 ? nlohmann::json(100.0 * mass[0][2] / total) : nlohmann::json(nullptr));
+  }
+  clodSizes(*sim_, {tilled_, pan_}, r.clod_d, r.clod_m);
+  return r;
+}
+
+nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
+  nlohmann::json j;
+  j["scenario"] = cfg_.file;
+  j["n_particles"] = sim_->particles().size();
+  j["n_straw"] = n_straw_;
+  j["tool"] = rotor_.source;
+  j["dt"] = sim_->dt();
+  j["simulated_s"] = sim_->time();
+  j["pass_s"] = sim_->time() - t_pass0_;
+  j["settle_s"] = settle_time_;
+  j["generated_porosity_tilled"] = info_.generated_porosity_tilled;
+  j["generated_porosity_pan"] = info_.generated_porosity_pan;
+  j["flatness_mm"] = r.flatness_mm;
+  j["flatness_lines"] = r.flatness_lines;
+  j["straw_cleaning_rate_percent"] = r.cleaning_percent ? nlohmann::json(*r.cleaning_percent) : nlohmann::json(nullptr);
+  j["bonds_broken"] = sim_->brokenBonds();
+  j["active_region"] = cfg_.window.enabled;
+  j["clods"] = r.clod_d.size();
+  j["soil_breakage_rate_percent"] = r.clod_d.empty() ? 0.0 : quality::soilBreakageRate(r.clod_d, r.clod_m);
+  j["surface_soil_burial_rate_percent_per_box"] = r.burial;
+  j["bin_m"] = {cfg_.bed.length, cfg_.bed.width, cfg_.bed.tilled_depth + cfg_.bed.pan_depth};
+  const auto wx = workedX();
+  const auto sy = stripY();
+  j["worked_x_m"] = {wx.first, wx.second};
+  j["strip_y_m"] = {sy.first, sy.second};
+  return j;
+}
+
+void writeHeightmapCsv(const Heightmap& h, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw DemError(path + ": cannot write");
+  f << "# surface height (m): the highest soil particle top (z + r) whose centre lies in the cell, soil in flight (after the pass: faster than output.surface_max_speed) left out; empty cells blank\n";
+  f << "x_m,y_m,z_m\n";
+  for (int j = 0; j < h.ny; ++j) {
+    for (int i = 0; i < h.nx; ++i) {
+      const size_t c = static_cast<size_t>(j) * h.nx + i;
+      f << h.x0 + (i + 0.5) * h.cell << "," << h.y0 + (j + 0.5) * h.cell << ",";
+      if (h.valid[c]) f << h.height[c];
+      f << "\n";
+    }
+  }
+}
+
+void SoilBinRun::writeBefore(const std::string& dir) const {
+  writeHeightmapCsv(before_, dir + "/heightmap_before.csv");
+  writeStraw(*sim_, dir + "/straw_before.csv");
+}
+
+void SoilBinRun::writeAfter(const SoilBinResults& r, const std::string& dir) const {
+  writeHeightmapCsv(r.surface, dir + "/heightmap_after.csv");
+  writeStraw(*sim_, dir + "/straw_after.csv");
+  std::ofstream bcsv(dir + "/straw_boxes.csv");
+  bcsv << "box,x0_m,x1_m,straw_before,straw_after,cleaning_rate_percent\n";
+  for (size_t k = 0; k < boxes_.size(); ++k) {
+    const double eta = straw_before_[k] > 0 ? 100.0 * (1 - r.straw_after[k] / straw_before_[k]) : 0.0;
+    bcsv << k << "," << boxes_[k].x0 << "," << boxes_[k].x1 << "," << straw_before_[k] << "," << r.straw_after[k] << ","
+         << eta << "\n";
+  }
+  std::ofstream tracer_csv(dir + "/tracer_boxes.csv");
+  tracer_csv << "box,x0_m,x1_m,layer,mass_top_third_kg,mass_middle_third_kg,mass_bottom_third_kg\n";
+  for (size_t b = 0; b < boxes_.size(); ++b) {
+    for (int l = 0; l < 3; ++l) {
+      const auto& m = r.tracer_mass[b][l];
+      tracer_csv << b << "," << boxes_[b].x0 << "," << boxes_[b].x1 << "," << l << "," << m[0] << "," << m[1] << ","
+                 << m[2] << "\n";
+    }
+  }
+  std::ofstream ccsv(dir + "/clods.csv");
+  ccsv << "diameter_m,mass_kg\n";
+  for (size_t k = 0; k < r.clod_d.size(); ++k) ccsv << r.clod_d[k] << "," << r.clod_m[k] << "\n";
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
