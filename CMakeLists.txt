@@ -13,7 +13,7 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/python3/dist-packages)
 
 find_package(catkin REQUIRED COMPONENTS
   rosbag roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs diagnostic_msgs
-  diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs message_generation rostest)
+  diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs rosgraph_msgs message_generation rostest)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -27,7 +27,8 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg
   OperatingPointRecommendation.msg SeedDrop.msg SpacingFigures.msg RowUniformity.msg
-  SeedingUniformity.msg SeedSpacing.msg FertilizerRate.msg StrawCounts.msg SeedbedQuality.msg)
+  SeedingUniformity.msg SeedSpacing.msg FertilizerRate.msg StrawCounts.msg SeedbedQuality.msg
+  Heightmap.msg ClodSizes.msg ToolPower.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -76,7 +77,8 @@ add_library(ams_core
   src/dem/materials_yaml.cpp
   src/dem/soil_bin.cpp
   src/dem/soil_bin_run.cpp
-  src/dem/bin_rotor.cpp)
+  src/dem/bin_rotor.cpp
+  src/dem/tool_pose_follower.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
@@ -95,14 +97,17 @@ add_library(ams_ros
   src/ros/seeding_monitor_node.cpp
   src/ros/planter_sim_node.cpp
   src/ros/seedbed_quality_node.cpp
-  src/ros/field_trial_report_node.cpp)
+  src/ros/field_trial_report_node.cpp
+  src/ros/dem_ros_converter.cpp
+  src/ros/dem_soil_node.cpp)
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_definitions(ams_ros PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(node tractor_kinematics_node blade_state_node operating_point_advisor_node
-             seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node)
+             seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node
+             dem_soil_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} ams_ros)
 endforeach()

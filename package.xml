@@ -22,6 +22,7 @@
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>urdf</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

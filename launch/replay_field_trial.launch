@@ -6,6 +6,9 @@
   <arg name="report_dir" default="$(env HOME)/agri_trial_report"/>
   <arg name="implement" default="plant"/>
   <arg name="rate" default="1.0"/>
+  <!-- A soil-bin bag (sim_vrt_soil_bin.launch record:=...): its DEM profiles and straw counts
+       feed the seedbed monitor; the quality it recorded live is kept apart. -->
+  <arg name="soil_topics" value="/soil/profile:=/seedbed/profile_cloud /soil/straw:=/seedbed/straw /seedbed/quality:=/recorded/seedbed/quality"/>
   <param name="use_sim_time" value="true"/>
   <param name="implement/robot_description" textfile="$(find agri_machine_stack)/urdf/$(arg implement).urdf"/>
   <include file="$(find agri_machine_stack)/launch/planter_monitors.launch">
@@ -16,5 +19,5 @@
     <param name="bag" value="$(arg bag)"/>
   </node>
   <node pkg="rosbag" type="play" name="player" required="true" output="screen"
-        args="--clock -q -d 2 -r $(arg rate) $(arg bag)"/>
+        args="--clock -q -d 2 -r $(arg rate) $(arg bag) $(arg soil_topics)"/>
 </launch>

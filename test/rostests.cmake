@@ -5,7 +5,8 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/ros_home)
 foreach(t sim_vrt sim_plow sim_cult sim_plant bad_config bad_input fix_input advisor seeding_monitor)
   add_rostest(test/ros/${t}.test
               DEPENDENCIES tractor_kinematics_node blade_state_node operating_point_advisor_node
-                           seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node)
+                           seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node
+                           dem_soil_node)
 endforeach()
 add_test(NAME bag_roundtrip
          COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/bag_roundtrip.sh
@@ -15,3 +16,7 @@ add_test(NAME replay_field_trial
          COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/replay_roundtrip.sh
                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/ros_home/replay)
 set_tests_properties(replay_field_trial PROPERTIES ENVIRONMENT "${AMS_ROS_ENV}" TIMEOUT 400)
+add_test(NAME dem_soil_bin
+         COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/dem_soil_bin.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/ros_home/dem_soil_bin)
+set_tests_properties(dem_soil_bin PROPERTIES ENVIRONMENT "${AMS_ROS_ENV}" TIMEOUT 600)

@@ -1,6 +1,10 @@
 #include "agri_machine_stack/dem/bin_rotor.hpp"
 
+#include <urdf_parser/urdf_parser.h>
+
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "agri_machine_stack/dem/urdf_tool.hpp"
 #include "agri_machine_stack/machine/machine_description.hpp"
@@ -19,6 +23,8 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
 }
 
 }  // namespace
+
+void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species);
 
 void BinRotor::place(double t) const {
   const Vec3 a_world = orientation * axis;
@@ -66,20 +72,20 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     std::string path = tl["urdf"].as<std::string>();
     if (path[0] != '/') path = folder + "/" + path;
     const std::string link = tl["rotor"] ? tl["rotor"].as<std::string>() : "rotor_1";
-    const machine::ImplementDescription impl = machine::loadImplementFile(path);
-    const machine::RotorGeometry* rg = nullptr;
-    for (const auto& g : impl.rotors) {
-      if (g.link == link) rg = &g;
-    }
-    if (!rg) throw DemError(file + ": tool.rotor \"" + link + "\" is not a rotor link of " + path);
-    UrdfMeshOptions mo;
-    mo.package_root = path.substr(0, path.find_last_of('/')) + "/..";  // <package>/urdf/x.urdf
-    mo.fixed_children = true;
-    tris = urdfCollisionMesh(path, link, mo);
-    r.axis = rg->axis;
-    r.orientation = rg->implement_to_rotor.linear();
-    r.radius = rg->radius;
-    r.source = path + " " + link + " (" + std::to_string(rg->blades.size()) + " blades)";
+    std::ifstream in(path);
+    if (!in) throw DemError(file + ": tool.urdf " + path + " cannot be read");
+    std::stringstream xml;
+    xml << in.rdbuf();
+    // <package>/urdf/x.urdf: package:// mesh URLs resolve two folders up.
+    BinRotor u = makeBinRotorFromUrdf(xml.str(), path, link, path.substr(0, path.find_last_of('/')) + "/..", species,
+                                      file + ": tool.rotor");
+    u.omega = r.omega;
+    u.speed = r.speed;
+    u.x0 = r.x0;
+    u.y = r.y;
+    r = u;
+    if (!(r.speed > 0)) throw DemError(file + ": tool.speed must be > 0 m/s");
+    return r;
   } else {
     // Typed-in plates: `blades` opposed plates, outer edge on the tip radius.
     r.radius = num(tl, "radius", 0.10, file);
@@ -99,6 +105,34 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     r.source = "typed-in plates (" + std::to_string(n) + ")";
   }
   if (!(r.speed > 0)) throw DemError(file + ": tool.speed must be > 0 m/s");
+  finishRotor(r, tris, species);
+  return r;
+}
+
+BinRotor makeBinRotorFromUrdf(const std::string& xml, const std::string& source, const std::string& link,
+                              const std::string& package_root, int species, const std::string& what) {
+  BinRotor r;
+  const machine::ImplementDescription impl = machine::parseImplement(xml, source);
+  const machine::RotorGeometry* rg = nullptr;
+  for (const auto& g : impl.rotors) {
+    if (g.link == link) rg = &g;
+  }
+  if (!rg) throw DemError(what + " \"" + link + "\" is not a rotor link of " + source);
+  UrdfMeshOptions mo;
+  mo.package_root = package_root;
+  mo.fixed_children = true;
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) throw DemError(source + ": urdfdom could not parse the URDF");
+  const std::vector<Triangle> tris = urdfCollisionMesh(*model, link, mo, source);
+  r.axis = rg->axis;
+  r.orientation = rg->implement_to_rotor.linear();
+  r.radius = rg->radius;
+  r.source = source + " " + link + " (" + std::to_string(rg->blades.size()) + " blades)";
+  finishRotor(r, tris, species);
+  return r;
+}
+
+void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species) {
   // The blades' lowest point below the rotor frame origin (on the axis): for a vertical axis
   // the mesh's lowest point, which turning keeps; otherwise the tip circle's, -radius.
   const bool vertical = std::abs((r.orientation * r.axis).z()) > 0.9;
@@ -109,7 +143,6 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     }
   }
   r.mesh = std::make_shared<ToolMesh>("rotor", tris, species);
-  return r;
 }
 
 }  // namespace dem

@@ -146,6 +146,19 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
   return c;
 }
 
+void requireToolFromOutside(const SoilBinConfig& cfg) {
+  if (!cfg.tool) return;
+  for (const auto& kv : cfg.tool) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "start_x" || k == "y") continue;
+    const bool kin = k == "rpm" || k == "speed" || k == "depth";
+    throw DemError(cfg.file + ": tool." + k + " is given by " +
+                   (kin ? "tractor_kinematics_node through tf (rotor_rpm, cmd_vel, working_depth)"
+                        : "the implement URDF (robot_description)") +
+                   "; remove it (only tool.start_x and tool.y place the rotor in the bin)");
+  }
+}
+
 SoilBinRun::SoilBinRun(SoilBinConfig cfg) : cfg_(std::move(cfg)), mat_(loadMaterials(cfg_.materials)) {
   tilled_ = mat_.index("tilled");
   pan_ = mat_.index("pan");
@@ -153,7 +166,14 @@ SoilBinRun::SoilBinRun(SoilBinConfig cfg) : cfg_(std::move(cfg)), mat_(loadMater
   if (cfg_.has_straw) straw_ = mat_.index("straw");
   sim_ = std::make_unique<Simulation>(mat_, cfg_.sim);
   info_ = generateBed(*sim_, cfg_.bed, tilled_, pan_, tool_);
-  rotor_ = makeBinRotor(cfg_.tool, cfg_.file, cfg_.folder, cfg_.bed.width, tool_);
+  if (cfg_.urdf_rotor) {
+    const auto& u = *cfg_.urdf_rotor;
+    rotor_ = makeBinRotorFromUrdf(u.xml, u.source, u.link, u.package_root, tool_, "rotor_link");
+    rotor_.x0 = num(cfg_.tool, "start_x", 0.0, cfg_.file, "tool");
+    rotor_.y = num(cfg_.tool, "y", 0.5 * cfg_.bed.width, cfg_.file, "tool");
+  } else {
+    rotor_ = makeBinRotor(cfg_.tool, cfg_.file, cfg_.folder, cfg_.bed.width, tool_);
+  }
 }
 
 void SoilBinRun::prepare() {
@@ -252,15 +272,19 @@ SoilBinResults SoilBinRun::measure() const {
   for (int i = 0; i < h.nx; ++i) {
     const double x = h.x0 + (i + 0.5) * h.cell;
     if (x < wx.first || x > wx.second) continue;
-    std::vector<double> l;
+    std::vector<double> l, ly;
     for (int j = 0; j < h.ny; ++j) {
       const double y = h.y0 + (j + 0.5) * h.cell;
       const size_t c = static_cast<size_t>(j) * h.nx + i;
-      if (y >= sy.first && y <= sy.second && h.valid[c]) l.push_back(h.height[c]);
+      if (y >= sy.first && y <= sy.second && h.valid[c]) {
+        l.push_back(h.height[c]);
+        ly.push_back(y);
+      }
     }
     if (l.size() >= 2) {
       r.profiles.push_back(l);
       r.profile_x.push_back(x);
+      r.profile_y.push_back(ly);
     }
   }
   r.flatness_lines = static_cast<int>(r.profiles.size());

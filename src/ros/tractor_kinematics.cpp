@@ -129,6 +129,9 @@ void TractorKinematics::dropped(const std::string& topic, const std::string& wha
 void TractorKinematics::onTimer(const ros::TimerEvent& e) {
   health_.tick(e);
   const ros::Time now = ros::Time::now();
+  // On simulated time a timer can fire twice at one clock value (its catch-up after a jump
+  // of the clock); the second tick would repeat every transform.
+  if (!last_timer_.isZero() && now == last_timer_) return;
   if (!last_timer_.isZero() && now < last_timer_) {
     // Simulated time went backwards (a bag looped): forget everything stamped before.
     odom_queue_.clear();

@@ -112,6 +112,31 @@ class BadConfig(unittest.TestCase):
         self.run_case("blade_state_node", {}, ["rotor_x_joint", "no blades"], implement=NO_BLADES,
                       tractor=False)
 
+    # dem_soil_node: the scenario is required, may not repeat what tf and the URDF give, and
+    # the rotor must be one of the URDF's; the node owns /clock, so it needs /use_sim_time.
+    def test_dem_soil_without_scenario(self):
+        self.run_case("dem_soil_node", {}, ["dem_soil/scenario", "required"])
+
+    def test_dem_soil_scenario_repeats_the_rotor_speed(self):
+        import tempfile
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write(f"materials: {PKG}/config/dem/materials_vrt.yaml\n"
+                    "bed: {length: 0.1, width: 0.1, tilled_depth: 0.02, pan_depth: 0.01}\n"
+                    "tool: {start_x: -0.1, rpm: 300}\n")
+        self.run_case("dem_soil_node", {"scenario": f.name}, [f.name, "tool.rpm", "tractor_kinematics_node"])
+
+    def test_dem_soil_unknown_rotor_link(self):
+        self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
+                                        "rotor_link": "rotor_99", "output_dir": "/tmp/ams_bad_dem_soil"},
+                      ["rotor_link", "rotor_99"])
+
+    def test_dem_soil_needs_sim_time(self):
+        self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
+                                        "output_dir": "/tmp/ams_bad_dem_soil"}, ["/use_sim_time"])
+
+    def test_dem_soil_bad_clock_step(self):
+        self.run_case("dem_soil_node", {"scenario": "x.yaml", "clock_step": 0.0}, ["dem_soil/clock_step", "0"])
+
 
 if __name__ == "__main__":
     rostest.rosrun("agri_machine_stack", "check_bad_config", BadConfig)

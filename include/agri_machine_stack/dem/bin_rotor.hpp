@@ -32,6 +32,13 @@ struct BinRotor {
   void lift() const;
 };
 
+/// The rotor link `link` of an implement URDF (its XML; `source` names it in errors, `what`
+/// names the setting that chose the link): axis, tip radius, orientation in the implement
+/// and every blade's collision geometry below it on fixed joints. Speeds and start are left
+/// for the caller.
+BinRotor makeBinRotorFromUrdf(const std::string& xml, const std::string& source, const std::string& link,
+                              const std::string& package_root, int tool_species, const std::string& what);
+
 /// Reads the scenario's `tool` map; `file` names errors, `folder` resolves tool.urdf.
 BinRotor makeBinRotor(const YAML::Node& tool, const std::string& file, const std::string& folder,
                       double bed_width, int tool_species);

@@ -36,11 +36,22 @@ struct SoilBinConfig {
   std::string dir = "results/dem";
   double heightmap_cell = 0.01, surface_max_speed = 0.1, progress_s = 2.0, checkpoint_every_s = 0.05;
   int vtk_frames = 4;
+  /// Set by a caller that has the implement URDF itself (dem_soil_node: robot_description):
+  /// the rotor comes from it instead of the scenario's tool section.
+  struct UrdfRotor {
+    std::string xml, source, link, package_root;
+  };
+  std::optional<UrdfRotor> urdf_rotor;
 };
 
 /// Reads and checks a scenario file: unknown keys, non-numbers and out-of-range values
 /// throw DemError naming the file and the key.
 SoilBinConfig loadSoilBinConfig(const std::string& file);
+
+/// For a rotor driven from outside (tf): the scenario's tool section may only place the
+/// start (start_x, y); a key the kinematics or the URDF already give throws DemError naming
+/// the file and the key.
+void requireToolFromOutside(const SoilBinConfig& cfg);
 
 /// The measurements of the bin at one moment (after the pass: the report's figures).
 struct SoilBinResults {
@@ -51,6 +62,7 @@ struct SoilBinResults {
   int flatness_lines = 0;
   std::vector<std::vector<double>> profiles;  ///< the transverse lines' heights (m)
   std::vector<double> profile_x;          ///< x of each line (m)
+  std::vector<std::vector<double>> profile_y;  ///< y of each line's points (m)
   std::vector<double> clod_d, clod_m;     ///< clod diameters (m) and masses (kg)
   std::vector<std::array<std::array<double, 3>, 3>> tracer_mass;  ///< [box][layer][third] (kg)
   nlohmann::json burial;                  ///< PLOW eq (15) per box (null: no layer-0 soil)

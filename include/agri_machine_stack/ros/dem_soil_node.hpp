@@ -1,0 +1,89 @@
+// dem_soil_node: the DEM soil bin behind the rest of the stack. The rotor's pose comes from
+// tf (tractor_kinematics_node and the implement's robot_state_publisher, through the URDF),
+// its blades from the implement URDF's collision geometry. The DEM is slower than real
+// time, so the node owns /clock: it advances the clock one step, waits for the rotor's
+// transform at that time, moves the DEM on by the step, and publishes the surface, profiles,
+// straw, clods, the tool's wrench and power and particle markers. Checkpoints on a period
+// and at shutdown; a restart with resume continues from the last one.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+#include <sensor_msgs/PointCloud2.h>
+#include <string>
+
+#include "agri_machine_stack/dem/soil_bin_run.hpp"
+#include "agri_machine_stack/dem/tool_pose_follower.hpp"
+
+namespace agri_machine_stack {
+namespace ros_io {
+
+class DemSoilNode {
+ public:
+  DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Writes the shutdown checkpoint when the pass is not finished.
+  ~DemSoilNode();
+
+ private:
+  enum class Phase { kPass, kLanding, kLinger, kDone };
+  void onTick(const ros::WallTimerEvent& e);
+  /// The rotor's pose in the bin at the current clock, from tf; false while it is not there.
+  bool sampleRotor();
+  void placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time& t);
+  void stepDemTo(double ros_t);
+  void publishClock();
+  void publishLive(const ros::Time& stamp);
+  void finishPass();
+  void saveNodeCheckpoint(const std::string& why);
+  bool loadNodeCheckpoint();
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  ros::Time clockTime() const;
+
+  ros::NodeHandle nh_;
+  std::unique_ptr<dem::SoilBinRun> run_;
+  dem::ToolPoseFollower follower_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Publisher clock_pub_, cloud_pub_, heightmap_pub_, profile_pub_, straw_pub_, wrench_pub_, power_pub_,
+      clods_pub_, marker_pub_;
+  ros::WallTimer timer_;
+  diagnostic_updater::Updater diag_;
+
+  // Parameters.
+  std::string rotor_link_, odom_frame_, implement_frame_, bin_frame_, dir_;
+  int64_t step_ns_ = 20000000, clock_ns_ = 1000000000;
+  double tf_timeout_ = 30.0, checkpoint_every_ = 0.05, stop_after_ = 0.0, linger_ = 2.0;
+  long publish_every_ = 1;
+  size_t marker_every_ = 1;
+  bool resume_ = false;
+
+  // State.
+  Phase phase_ = Phase::kPass;
+  bool bin_placed_ = false;
+  Eigen::Isometry3d bin_from_odom_ = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d phase_fix_ = Eigen::Matrix3d::Identity();  ///< rotor-frame turn kept on resume
+  double ros_t0_ = 0.0;     ///< clock (s) at which the DEM was at dem_t0_
+  double dem_t0_ = 0.0;
+  double land_until_ = 0.0, linger_until_ = 0.0, next_ckpt_ = 0.0;
+  std::chrono::steady_clock::time_point waiting_since_, wall0_;
+  std::chrono::steady_clock::time_point last_clock_sent_;
+  long chunks_ = 0, samples_ = 0, speed_samples_ = 0;
+  double torque_sum_ = 0.0, power_sum_ = 0.0, speed_sum_ = 0.0, omega_sum_ = 0.0;
+  std::string resumed_from_;
+  std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
+  std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
+  std::optional<std::pair<double, Eigen::Isometry3d>> first_sample_;  ///< (clock s, odom pose)
+};
+
+}  // namespace ros_io
+}  // namespace agri_machine_stack

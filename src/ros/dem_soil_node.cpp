@@ -1,0 +1,412 @@
+#include "agri_machine_stack/ros/dem_soil_node.hpp"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "agri_machine_stack/dem/checkpoint.hpp"
+#include "agri_machine_stack/quality/seedbed_indices.hpp"
+#include "agri_machine_stack/ros/dem_ros_converter.hpp"
+#include "agri_machine_stack/ros/param_reader.hpp"
+
+namespace agri_machine_stack {
+namespace ros_io {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+nlohmann::json poseJson(const Eigen::Isometry3d& p) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) j.push_back(p.matrix()(r, c));
+  }
+  return j;
+}
+
+}  // namespace
+
+DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), diag_(nh, pnh) {
+  ParamReader p(pnh);
+  const std::string scenario = p.text("scenario", "");
+  if (scenario.empty()) throw ParamError(p.fullName("scenario") + ": required (a soil-bin scenario, config/dem/*_node.yaml)");
+  const std::string desc = p.text("implement_description", "implement/robot_description");
+  rotor_link_ = p.text("rotor_link", "rotor_1");
+  odom_frame_ = p.text("odom_frame", "odom");
+  implement_frame_ = p.text("implement_frame", "implement");
+  bin_frame_ = p.text("bin_frame", "soil_bin");
+  step_ns_ = std::llround(p.number("clock_step", 0.02, 1e-4, 1.0) * 1e9);
+  clock_ns_ = std::llround(p.number("start_time", 1.0, 1e-3, 1e6) * 1e9);
+  tf_timeout_ = p.number("tf_timeout", 30.0, 0.1, 3600.0);
+  publish_every_ = static_cast<long>(p.number("publish_every", 1, 1, 1e6));
+  const double markers = p.number("marker_particles", 2000, 0, 1e8);
+  dir_ = p.text("output_dir", "");
+  checkpoint_every_ = p.number("checkpoint_every", 0.05, 0.0, 1e6);
+  resume_ = p.flag("resume", false);
+  stop_after_ = p.number("stop_after", 0.0, 0.0, 1e6);
+  linger_ = p.number("linger", 2.0, 0.0, 1e3);
+  const double wall_rate = p.number("wall_rate", 200.0, 1.0, 1e4);
+  dem::SoilBinConfig cfg;
+  try {
+    cfg = dem::loadSoilBinConfig(scenario);
+    dem::requireToolFromOutside(cfg);
+  } catch (const dem::DemError& e) {
+    throw ParamError(p.fullName("scenario") + ": " + e.what());
+  }
+  // Blade shapes, tip radius and phases from the implement URDF (package:// meshes resolve
+  // against mesh_root, by default two folders above the scenario: <package>/config/dem/).
+  cfg.urdf_rotor = dem::SoilBinConfig::UrdfRotor{urdfParam(nh, desc), nh.resolveName(desc), rotor_link_,
+                                                 p.text("mesh_root", cfg.folder + "/../..")};
+  if (dir_.empty()) dir_ = cfg.dir;
+  cfg.dir = dir_;
+  if (std::system(("mkdir -p '" + dir_ + "'").c_str()) != 0) throw ParamError(p.fullName("output_dir") + ": cannot create " + dir_);
+  wall0_ = std::chrono::steady_clock::now();
+  try {
+    run_ = std::make_unique<dem::SoilBinRun>(cfg);
+  } catch (const dem::DemError& e) {
+    throw ParamError(p.fullName("rotor_link") + " / " + p.fullName("scenario") + ": " + e.what());
+  }
+  bool sim_time = false;
+  if (!ros::param::get("/use_sim_time", sim_time) || !sim_time) {
+    throw ParamError("/use_sim_time must be true: dem_soil_node owns /clock (sim_vrt_soil_bin.launch sets it)");
+  }
+  run_->prepare();
+  run_->writeBefore(dir_);
+  dem_t0_ = run_->passStart();
+  if (resume_ && !loadNodeCheckpoint()) {
+    ROS_WARN("dem_soil: resume is set but %s/node.ckpt does not exist; starting a new pass", dir_.c_str());
+  }
+  const size_t n = run_->sim().particles().size();
+  marker_every_ = markers > 0 ? std::max<size_t>(1, static_cast<size_t>(std::ceil(n / markers))) : 0;
+  next_ckpt_ = run_->sim().time() + checkpoint_every_;
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("soil/surface", 2);
+  heightmap_pub_ = nh_.advertise<Heightmap>("soil/heightmap", 2);
+  profile_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("soil/profile", 200);
+  straw_pub_ = nh_.advertise<StrawCounts>("soil/straw", 10);
+  wrench_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>("soil/tool_wrench", 50);
+  power_pub_ = nh_.advertise<ToolPower>("soil/tool_power", 50);
+  clods_pub_ = nh_.advertise<ClodSizes>("soil/clods", 2);
+  marker_pub_ = nh_.advertise<visualization_msgs::Marker>("soil/markers", 2);
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+  diag_.setHardwareID("dem_soil_bin");
+  diag_.add("soil bin", this, &DemSoilNode::diagnose);
+  ROS_INFO("dem_soil: %zu particles settled; the pass follows %s in tf (clock step %.3f s)", n, rotor_link_.c_str(),
+           step_ns_ * 1e-9);
+  publishClock();
+  waiting_since_ = std::chrono::steady_clock::now();
+  timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / wall_rate), &DemSoilNode::onTick, this);
+}
+
+DemSoilNode::~DemSoilNode() {
+  if (run_ && (phase_ == Phase::kPass || phase_ == Phase::kLanding) && follower_.ready()) saveNodeCheckpoint("shutdown");
+}
+
+ros::Time DemSoilNode::clockTime() const {
+  ros::Time t;
+  t.fromNSec(static_cast<uint64_t>(clock_ns_));
+  return t;
+}
+
+void DemSoilNode::publishClock() {
+  rosgraph_msgs::Clock c;
+  c.clock = clockTime();
+  clock_pub_.publish(c);
+  last_clock_sent_ = std::chrono::steady_clock::now();
+}
+
+void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time& t) {
+  // The bin's x runs along the implement's heading at the first sample; the rotor axis
+  // lands at (tool.start_x, tool.y) and the odom ground z = 0 at the bin's mean surface.
+  double yaw = 0.0;
+  try {
+    const Eigen::Isometry3d oi = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, implement_frame_, t));
+    yaw = std::atan2(oi.linear()(1, 0), oi.linear()(0, 0));
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN("dem_soil: no %s -> %s at the first sample (%s); the bin is laid along %s x", odom_frame_.c_str(),
+             implement_frame_.c_str(), e.what(), odom_frame_.c_str());
+  }
+  const Eigen::Isometry3d turn(Eigen::AngleAxisd(-yaw, dem::Vec3::UnitZ()));
+  const dem::Vec3 q = turn * odom_rotor.translation();
+  dem::Vec3 target(run_->rotor().x0, run_->rotor().y, 0.0);
+  if (resume_pose_) target = resume_pose_->translation();
+  bin_from_odom_ = Eigen::Translation3d(target.x() - q.x(), target.y() - q.y(), run_->meanSurface()) * turn;
+  if (resume_pose_) {
+    // The restarted kinematics turn the rotor from their own start: a constant turn in the
+    // rotor frame brings the blades back to where the checkpoint left them.
+    phase_fix_ = (bin_from_odom_ * odom_rotor).linear().transpose() * resume_pose_->linear();
+  }
+  geometry_msgs::TransformStamped tf = tf2::eigenToTransform(bin_from_odom_.inverse());
+  tf.header.stamp = t;
+  tf.header.frame_id = odom_frame_;
+  tf.child_frame_id = bin_frame_;
+  static_tf_.sendTransform(tf);
+  bin_placed_ = true;
+}
+
+bool DemSoilNode::sampleRotor() {
+  const ros::Time t = clockTime();
+  if (!tf_buffer_.canTransform(odom_frame_, rotor_link_, t)) return false;
+  const Eigen::Isometry3d odom_rotor = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, rotor_link_, t));
+  auto inBin = [&](const Eigen::Isometry3d& o) {
+    Eigen::Isometry3d pose = bin_from_odom_ * o;
+    pose.linear() = pose.linear() * phase_fix_;
+    return pose;
+  };
+  if (!bin_placed_) {
+    // The first sample only gives the twist; the bin is laid at the second, where the DEM
+    // starts (or continues) with the rotor exactly at its start (or checkpoint) pose.
+    if (!first_sample_) {
+      first_sample_ = std::make_pair(t.toSec(), odom_rotor);
+      return true;
+    }
+    placeBin(odom_rotor, t);
+    follower_.add(first_sample_->first, inBin(first_sample_->second));
+  }
+  follower_.add(t.toSec(), inBin(odom_rotor));
+  if (ros_t0_ == 0.0) ros_t0_ = t.toSec();
+  ROS_DEBUG("dem_soil: rotor at %.4f %.4f %.4f m, v = %.3f m/s, w = %.3f rad/s", follower_.lastPose().translation().x(),
+            follower_.lastPose().translation().y(), follower_.lastPose().translation().z(), follower_.linear().x(),
+            follower_.angular().z());
+  return true;
+}
+
+void DemSoilNode::stepDemTo(double ros_t) {
+  dem::Simulation& sim = run_->sim();
+  const dem::BinRotor& rotor = run_->rotor();
+  const double target = dem_t0_ + (ros_t - ros_t0_);
+  double torque = 0.0, power = 0.0;
+  dem::Vec3 force = dem::Vec3::Zero(), moment = dem::Vec3::Zero();
+  long n = 0;
+  while (sim.time() + 0.5 * sim.dt() < target) {
+    if (phase_ == Phase::kPass) {
+      rotor.setPose(follower_.poseAt(ros_t0_ + (sim.time() + sim.dt() - dem_t0_)), follower_.linear(),
+                    follower_.angular());
+    }
+    try {
+      sim.step();
+    } catch (const dem::DemError& e) {
+      ROS_FATAL("dem_soil: %s; the last good checkpoint is %s/node.ckpt", e.what(), dir_.c_str());
+      std::exit(1);
+    }
+    force += rotor.mesh->force;
+    moment += rotor.mesh->torque;
+    torque += rotor.mesh->axisTorque();
+    power += rotor.mesh->power();
+    ++n;
+  }
+  if (n == 0 || phase_ != Phase::kPass) return;
+  const ros::Time stamp(ros_t);
+  wrench_pub_.publish(toWrench(force / n, moment / n, stamp, bin_frame_));
+  ToolPower tp;
+  tp.header.stamp = stamp;
+  tp.header.frame_id = rotor_link_;
+  tp.axis_torque_nm = torque / n;
+  tp.power_w = power / n;
+  power_pub_.publish(tp);
+  torque_sum_ += torque / n;
+  power_sum_ += power / n;
+  omega_sum_ += follower_.angular().norm();
+  ++samples_;
+  if (rotor.mesh->pose().translation().x() >= 0.0) {  // the speed over the bin, not the run-up
+    speed_sum_ += follower_.linear().x();
+    ++speed_samples_;
+  }
+}
+
+void DemSoilNode::publishLive(const ros::Time& stamp) {
+  const dem::Heightmap h = run_->surface(run_->config().surface_max_speed);
+  cloud_pub_.publish(toSurfaceCloud(h, stamp, bin_frame_));
+  heightmap_pub_.publish(toHeightmapMsg(h, stamp, bin_frame_));
+  // Straw of the boxes the rotor has left behind (its tip circle clear of the box).
+  const double x_rotor = run_->rotor().mesh->pose().translation().x() - run_->rotor().radius;
+  std::vector<double> before, after;
+  const auto now = run_->strawNow();
+  for (size_t k = 0; k < run_->boxes().size(); ++k) {
+    if (run_->boxes()[k].x1 > x_rotor) break;
+    before.push_back(run_->strawBefore()[k]);
+    after.push_back(now[k]);
+  }
+  if (!before.empty()) straw_pub_.publish(toStrawCounts(before, after, stamp, bin_frame_));
+  if (marker_every_ > 0) {
+    const int straw = run_->config().has_straw ? run_->materials().index("straw") : -1;
+    marker_pub_.publish(toParticleMarker(run_->sim(), marker_every_, straw, stamp, bin_frame_));
+  }
+}
+
+void DemSoilNode::onTick(const ros::WallTimerEvent&) {
+  const double t_next = (clock_ns_ + step_ns_) * 1e-9;
+  if (phase_ == Phase::kPass) {
+    if (!sampleRotor()) {
+      if (secondsSince(last_clock_sent_) > 0.2) publishClock();  // for nodes that started late
+      if (secondsSince(waiting_since_) > tf_timeout_) {
+        ROS_FATAL("dem_soil: no transform %s -> %s at t = %.3f s within %.1f s (tf_timeout): is "
+                  "tractor_kinematics_node running on /use_sim_time with the implement's robot_state_publisher?",
+                  odom_frame_.c_str(), rotor_link_.c_str(), clockTime().toSec(), tf_timeout_);
+        if (follower_.ready()) saveNodeCheckpoint("tf timeout");
+        std::exit(1);
+      }
+      return;
+    }
+    const double now_t = clock_ns_ * 1e-9;
+    if (follower_.ready() && now_t > ros_t0_) {
+      // The DEM moves up to the sample just taken: the rotor runs between the last two.
+      stepDemTo(now_t);
+      ++chunks_;
+      const auto& rotor = run_->rotor();
+      const double x = rotor.mesh->pose().translation().x();
+      if (x >= rotor.x0 + run_->config().distance) {
+        rotor.lift();  // out of the soil: what was thrown lands before anything is measured
+        phase_ = Phase::kLanding;
+        land_until_ = run_->sim().time() + run_->config().land_s;
+        ROS_INFO("dem_soil: pass done at x = %.3f m of the bin; landing %.2f s", x, run_->config().land_s);
+      }
+      if (chunks_ % publish_every_ == 0) publishLive(clockTime());
+      if (stop_after_ > 0 && run_->sim().time() - run_->passStart() >= stop_after_) {
+        saveNodeCheckpoint("stop_after");
+        phase_ = Phase::kDone;
+        ros::shutdown();
+        return;
+      }
+    }
+  } else if (phase_ == Phase::kLanding) {
+    stepDemTo(t_next);
+    if (run_->sim().time() + 0.5 * run_->sim().dt() >= land_until_) {
+      finishPass();
+      phase_ = Phase::kLinger;
+    }
+  } else if (phase_ == Phase::kLinger) {
+    // The final profile lines go out a few per tick (subscriber queues are short), and the
+    // clock runs on so that the monitors downstream publish on the final figures.
+    for (int k = 0; k < 4 && !pending_profiles_.empty(); ++k) {
+      pending_profiles_.front().header.stamp = clockTime();
+      profile_pub_.publish(pending_profiles_.front());
+      pending_profiles_.erase(pending_profiles_.begin());
+    }
+    if (pending_profiles_.empty() && t_next >= linger_until_) {
+      phase_ = Phase::kDone;
+      ROS_INFO("dem_soil: finished; report in %s", dir_.c_str());
+      ros::shutdown();
+      return;
+    }
+  } else {
+    return;
+  }
+  if (checkpoint_every_ > 0 && (phase_ == Phase::kPass || phase_ == Phase::kLanding) && follower_.ready() &&
+      run_->sim().time() >= next_ckpt_) {
+    saveNodeCheckpoint("periodic");
+    next_ckpt_ += checkpoint_every_;
+  }
+  diag_.update();
+  clock_ns_ += step_ns_;
+  publishClock();
+  waiting_since_ = std::chrono::steady_clock::now();
+}
+
+void DemSoilNode::finishPass() {
+  const dem::SoilBinResults res = run_->measure();
+  run_->writeAfter(res, dir_);
+  dem::writeVtk(run_->sim(), dir_ + "/frame_final.vtk");
+  dem::saveCheckpoint(run_->sim(), dir_ + "/final.ckpt");
+  const ros::Time stamp((clock_ns_ + step_ns_) * 1e-9);
+  cloud_pub_.publish(toSurfaceCloud(res.surface, stamp, bin_frame_));
+  heightmap_pub_.publish(toHeightmapMsg(res.surface, stamp, bin_frame_));
+  for (size_t k = 0; k < res.profiles.size(); ++k) {
+    pending_profiles_.push_back(toProfileCloud(res.profile_x[k], res.profile_y[k], res.profiles[k], stamp, bin_frame_));
+  }
+  straw_pub_.publish(toStrawCounts(run_->strawBefore(), res.straw_after, stamp, bin_frame_));
+  const double breakage = res.clod_d.empty() ? 0.0 : quality::soilBreakageRate(res.clod_d, res.clod_m);
+  clods_pub_.publish(toClodSizes(res.clod_d, res.clod_m, breakage, stamp, bin_frame_));
+  nlohmann::json j = run_->summary(res);
+  j["source"] = "dem_soil_node";
+  j["wall_s"] = secondsSince(wall0_);
+  j["mean_axis_torque_nm"] = samples_ ? torque_sum_ / samples_ : 0.0;
+  j["mean_power_w"] = samples_ ? power_sum_ / samples_ : 0.0;
+  j["forward_speed_mps"] = speed_samples_ ? speed_sum_ / speed_samples_ : 0.0;
+  j["rotor_rpm"] = samples_ ? omega_sum_ / samples_ * 30.0 / M_PI : 0.0;
+  j["clock_step_s"] = step_ns_ * 1e-9;
+  j["profiles_published"] = res.profiles.size();
+  j["resumed_from"] = resumed_from_.empty() ? nlohmann::json(nullptr) : nlohmann::json(resumed_from_);
+  std::ofstream(dir_ + "/summary.json") << j.dump(2) << "\n";
+  ROS_INFO("dem_soil: straw cleaning %s %%, flatness %.2f mm over %d lines, %.0f W",
+           res.cleaning_percent ? std::to_string(*res.cleaning_percent).c_str() : "(no straw)", res.flatness_mm,
+           res.flatness_lines, j["mean_power_w"].get<double>());
+  linger_until_ = (clock_ns_ + step_ns_) * 1e-9 + linger_;
+}
+
+void DemSoilNode::saveNodeCheckpoint(const std::string& why) {
+  dem::saveCheckpoint(run_->sim(), dir_ + "/node.ckpt");
+  nlohmann::json j;
+  j["why"] = why;
+  j["dem_time_s"] = run_->sim().time();
+  j["phase"] = phase_ == Phase::kLanding ? "landing" : "pass";
+  j["land_until_s"] = land_until_;
+  j["rotor_pose_in_bin"] = poseJson(run_->rotor().mesh->pose());
+  j["rotor_linear_mps"] = {follower_.linear().x(), follower_.linear().y(), follower_.linear().z()};
+  j["rotor_angular_radps"] = {follower_.angular().x(), follower_.angular().y(), follower_.angular().z()};
+  j["sums"] = {torque_sum_, power_sum_, speed_sum_, omega_sum_, static_cast<double>(samples_),
+               static_cast<double>(speed_samples_)};
+  std::ofstream(dir_ + "/node_state.json") << j.dump(2) << "\n";
+  ROS_INFO("dem_soil: checkpoint (%s) at DEM t = %.4f s in %s/node.ckpt", why.c_str(), run_->sim().time(), dir_.c_str());
+}
+
+bool DemSoilNode::loadNodeCheckpoint() {
+  const std::string ckpt = dir_ + "/node.ckpt", state = dir_ + "/node_state.json";
+  std::ifstream f(state);
+  if (!f || !std::ifstream(ckpt)) return false;
+  nlohmann::json j;
+  try {
+    f >> j;
+    Eigen::Matrix4d m;
+    for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = j.at("rotor_pose_in_bin").at(k).get<double>();
+    resume_pose_ = Eigen::Isometry3d(m);
+    const auto& s = j.at("sums");
+    torque_sum_ = s.at(0).get<double>();
+    power_sum_ = s.at(1).get<double>();
+    speed_sum_ = s.at(2).get<double>();
+    omega_sum_ = s.at(3).get<double>();
+    samples_ = static_cast<long>(s.at(4).get<double>());
+    speed_samples_ = static_cast<long>(s.at(5).get<double>());
+    land_until_ = j.at("land_until_s").get<double>();
+    if (j.at("phase").get<std::string>() == "landing") phase_ = Phase::kLanding;
+  } catch (const nlohmann::json::exception& e) {
+    throw ParamError(state + ": not a dem_soil_node checkpoint state (" + e.what() + ")");
+  }
+  dem::loadCheckpoint(run_->sim(), ckpt);
+  dem_t0_ = run_->sim().time();
+  if (phase_ == Phase::kLanding) {
+    // The rotor already stands lifted: landing goes on from the clock's start, no tf needed.
+    run_->rotor().setPose(*resume_pose_, dem::Vec3::Zero(), dem::Vec3::Zero());
+    ros_t0_ = clock_ns_ * 1e-9;
+  }
+  resumed_from_ = ckpt + " (t = " + std::to_string(dem_t0_) + " s)";
+  ROS_INFO("dem_soil: resumed from %s", resumed_from_.c_str());
+  return true;
+}
+
+void DemSoilNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const char* names[] = {"pass", "landing", "linger", "done"};
+  const double waited = secondsSince(waiting_since_);
+  if (waited > 1.0) {
+    stat.summaryf(DiagnosticStatus::WARN, "waiting %.1f s for %s in tf", waited, rotor_link_.c_str());
+  } else {
+    stat.summaryf(DiagnosticStatus::OK, "%s", names[static_cast<int>(phase_)]);
+  }
+  const double wall = secondsSince(wall0_);
+  stat.add("dem_time_s", run_->sim().time());
+  stat.add("pass_time_s", run_->sim().time() - run_->passStart());
+  stat.add("particles", run_->sim().particles().size());
+  stat.add("clock_steps", chunks_);
+  stat.add("simulated_per_wall_s", wall > 0 ? (run_->sim().time() - dem_t0_) / wall : 0.0);
+}
+
+}  // namespace ros_io
+}  // namespace agri_machine_stack

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# ctest: sim_vrt_soil_bin.launch end to end on the tiny bin (topics and report against the
+# engine's counts), a pass stopped at a checkpoint and resumed, and the run's bag replayed
+# by replay_field_trial.launch. Each part is checked by check_dem_soil_bag.py.
+set -eo pipefail
+src="${1:?usage: dem_soil_bin.sh SOURCE_DIR WORK_DIR}"
+work="${2:?}"
+rm -rf "$work" && mkdir -p "$work"
+port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI="http://localhost:$port"
+check="/usr/bin/python3 $src/test/ros/check_dem_soil_bag.py"
+soil_bin() {  # log_name output_dir [launch args]
+  local log="$work/$1.log" out="$2"
+  shift 2
+  timeout 240 roslaunch -p "$port" agri_machine_stack sim_vrt_soil_bin.launch \
+    scenario:="$src/test/data/dem_tiny_node.yaml" working_depth:=0.02 output_dir:="$out" "$@" > "$log" 2>&1 \
+    || { tail -n 40 "$log"; return 1; }
+}
+soil_bin full "$work/full" record:="$work/full.bag" speed:=1.09 rotor_rpm:=281.5
+$check run "$work/full.bag" "$work/full" 1.09 281.5
+
+soil_bin cut "$work/cut" stop_after:=0.12
+[ -f "$work/cut/node.ckpt" ] || { echo "no checkpoint after stop_after"; exit 1; }
+[ ! -f "$work/cut/summary.json" ] || { echo "a stopped pass wrote a report"; exit 1; }
+soil_bin resumed "$work/cut" resume:=true
+$check restart "$work/full" "$work/cut"
+
+timeout 120 roslaunch -p "$port" agri_machine_stack replay_field_trial.launch bag:="$work/full.bag" \
+  report_dir:="$work/replay" rate:=2 > "$work/replay.log" 2>&1 || { tail -n 30 "$work/replay.log"; exit 1; }
+$check replay "$work/full" "$work/replay"
+echo "dem soil bin: run, restart and replay checked"
