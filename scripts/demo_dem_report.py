@@ -96,8 +96,12 @@ def main():
         "| study, predicted (eq 11) | %.2f | %.2f |" % (pc, pf),
         "| study, measured (mean of 3) | %.2f | %.2f |" % (mc, mf),
         "",
-        "Departures from the study: see the header of config/dem/vrt_demo.yaml (a reduced bin:"
+        "Departures from the study: see the header of config/dem/vrt_soil_bin_node.yaml (a reduced bin:"
         " 60 mm tilled layer, 50 mm blade depth); why the values differ: bench/README.md (vrt_trends).",
+        "",
+        "The pass ran through the ROS stack (sim_vrt_soil_bin.launch: tractor_kinematics_node -> tf -> "
+        "dem_soil_node -> seedbed_quality_node); its bag `soil_bin.bag` replays with "
+        "`roslaunch agri_machine_stack replay_field_trial.launch bag:=$PWD/results/demo/soil_bin.bag`.",
         "",
         "![surface](soil_heightmap.png) ![straw](straw_before_after.png)",
         "",
