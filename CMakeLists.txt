@@ -47,6 +47,7 @@ add_library(ams_core
   src/blades/blade_kinematics.cpp
   src/blades/blade_calculator.cpp
   src/blades/trochoid_trail.cpp
+  src/blades/knife_force.cpp
   src/io/csv_table.cpp
   src/doe/model_terms.cpp
   src/doe/regression.cpp
@@ -115,7 +116,7 @@ endforeach()
 # ---- command line -------------------------------------------------------------------------
 add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_command.cpp
   src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp
-  src/cli/bag_command.cpp src/cli/dem_command.cpp)
+  src/cli/bag_command.cpp src/cli/dem_command.cpp src/cli/knife_command.cpp)
 target_include_directories(agri PRIVATE include)
 target_link_libraries(agri ams_core CLI11::CLI11 ${catkin_LIBRARIES})
 target_include_directories(agri SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   agri_machine_stack::cli::addQualityCommands(app);
   agri_machine_stack::cli::addBagCommands(app);
   agri_machine_stack::cli::addDemCommand(app);
+  agri_machine_stack::cli::addKnifeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -179,6 +179,31 @@ class Cli(Base):
         self.assertIn("2 already done, running 1", again.stderr)
 
 
+class KnifeCli(Base):
+    def test_knife_json_by_hand(self):
+        out = self.path("knife.json")
+        agri("knife", "--samples", "5", "--json", out)
+        with open(out) as f:
+            j = json.load(f)
+        w = 275 * math.pi / 30
+        self.assertAlmostEqual(j["s_m"], 0.75 * 60 / (275 * 4), places=12)
+        self.assertAlmostEqual(j["speed_ratio"], 0.227 * w / 0.75, places=9)
+        mid = j["stroke"][2]  # the bottom of the stroke: alpha = 270 deg, depth a
+        self.assertAlmostEqual(mid["alpha_deg"], 270.0, places=9)
+        self.assertAlmostEqual(mid["depth_m"], 0.18, places=12)
+        fr = 0.5 * 0.11125 * 1e4 * j["s_m"] * w * (2 * 0.227 * 0.07 - 0.07 ** 2) * math.sin(math.radians(150))
+        self.assertAlmostEqual(mid["fr_n"], fr, places=9)
+        self.assertFalse(j["edge_scan"][-1]["breaks"])  # a 0.20 m edge
+        self.assertTrue(all(e["breaks"] for e in j["edge_scan"] if 0.05 - 1e-9 <= e["edge_length_m"] <= 0.11 + 1e-9))
+        best = max(j["bend_scan"], key=lambda b: b["stress_on_the_way_out_pa"])
+        self.assertEqual(best["bend_angle_deg"], 150.0)
+
+    def test_knife_bad_input(self):
+        self.fails_with(["knife", "--depth", "0.6"], "depth", "0.6", "below the disc diameter")
+        self.fails_with(["knife", "--sense", "sideways"], "--sense", "sideways")
+        self.fails_with(["knife", "--rpm", "0"], "rpm", "> 0")
+
+
 class QualityCli(Base):
     def test_spacing_json_by_hand(self):
         # Row 1: 0, 0.1, 0.2, 0.23 (double), 0.33, 0.59 (2.6 Xr gap): 5 spacings.

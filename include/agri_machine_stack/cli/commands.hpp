@@ -20,6 +20,7 @@ void addBagCommands(CLI::App& app);
 nlohmann::json runDemScenario(const std::string& scenario);
 /// Registers `agri dem run`.
 void addDemCommand(CLI::App& app);
+void addKnifeCommand(CLI::App& app);
 /// Registers `agri doe sweep` (on doe) and `agri scenario run` (on app).
 void addSweepCommands(CLI::App& app, CLI::App& doe);
 
