@@ -271,6 +271,44 @@ class QualityCli(Base):
                         "badtime.csv:3", '"time" holds "soon"')
 
 
+class ScenarioReport(Base):
+    def run_report(self, *args):
+        return subprocess.run(["/usr/bin/python3", os.path.join(SRC, "scripts", "scenario_report.py"), *args],
+                              capture_output=True, text=True)
+
+    def test_plant_equivalent_power_by_hand(self):
+        d = os.path.join(self.tmp, "plant")
+        os.makedirs(d)
+        scen = self.path("plant.yaml", "# PLANT test bin\n# Departures from the study: a small bin,\n"
+                                       "# and no plates.\nmaterials: m.yaml\n")
+        summary = {"scenario": scen, "bin_m": [1.1, 0.5, 0.05], "n_particles": 1000, "n_straw": 10,
+                   "simulated_s": 0.5, "wall_s": 12.0, "forward_speed_mps": 2.75, "rotor_rpm": 625.0,
+                   "tool": "plant.urdf rotor_clear_1", "straw_cleaning_rate_percent": 88.0, "mean_power_w": 1531.0}
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        with open(os.path.join(d, "tool.csv"), "w") as f:
+            f.write("t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n0.1,-100,0,0,-10,0\n0.2,-300,0,0,-20,0\n")
+        r = self.run_report("plant", d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(d, "report.json")) as f:
+            rep = json.load(f)
+        # eq (14): M n / 9550 + F v / 3600 with M = 15 N m, n = 625 r/min, F = 200 N, v = 9.9 km/h.
+        self.assertAlmostEqual(rep["figures"]["equivalent_power_kw"], 15 * 625 / 9550 + 200 * 9.9 / 3600, places=9)
+        self.assertEqual(rep["study"], {"straw_cleaning_rate_percent": 91.03, "equivalent_power_kw": 9.79})
+        self.assertEqual(rep["departures"], "Departures from the study: a small bin, and no plates.")
+        with open(os.path.join(d, "report.md")) as f:
+            md = f.read()
+        self.assertIn("| equivalent_power_kw | 1.53 | 9.79 |", md)
+        self.assertIn("1000 particles", md)
+
+    def test_missing_outputs(self):
+        r = self.run_report("plant", os.path.join(self.tmp, "nothing"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("summary.json is missing", r.stderr)
+        r = self.run_report("plow", self.tmp)
+        self.assertNotEqual(r.returncode, 0)
+
+
 class DemCli(Base):
     def scenario(self, out):
         with open(os.path.join(SRC, "test", "data", "dem_tiny.yaml")) as f:
