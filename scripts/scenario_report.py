@@ -2,7 +2,7 @@
 reports, beside the study's values, with the bin, particle count, simulated and wall time and
 the departures listed in the scenario file's header.
 
-Usage: scenario_report.py MACHINE DEM_DIR [OUT_DIR]     MACHINE: plant | vrt
+Usage: scenario_report.py MACHINE DEM_DIR [OUT_DIR]     MACHINE: plant | vrt | cult
 Writes OUT_DIR/report.json and OUT_DIR/report.md (OUT_DIR defaults to DEM_DIR).
 """
 import csv
@@ -15,7 +15,10 @@ import sys
 STUDY = {
     "plant": {"straw_cleaning_rate_percent": 91.03, "equivalent_power_kw": 9.79},
     "vrt": {"straw_cleaning_rate_percent": 81.95, "flatness_mm": 8.67},
+    "cult": {"soil_breakage_rate_percent": 93.8},
 }
+HERE = os.path.dirname(os.path.abspath(__file__))
+AGRI = os.environ.get("AGRI", os.path.join(HERE, "..", "_build", "devel", "lib", "agri_machine_stack", "agri"))
 
 
 def fail(msg):
@@ -49,6 +52,56 @@ def equivalent_power_kw(dem_dir, rpm, speed_mps):
     return m * rpm / 9550.0 + fx * speed_mps * 3.6 / 3600.0, m, fx
 
 
+def knife_torque(dem_dir, s, depth, radius=0.227, discs=4, knives=4):
+    """The analytic rotor torque over one revolution (spec 1.4 eqs 5-9 per knife, `agri knife`
+    at the run's speeds and depth): R times the sum of Fs over the knives in the soil, knives
+    90 deg apart on each disc and the discs in phase. Returns (angles, torque N m, DEM angles,
+    DEM torque N m) and writes knife_force.png."""
+    import subprocess
+    out = os.path.join(dem_dir, "knife.json")
+    r = subprocess.run([AGRI, "knife", "--rpm", str(s["rotor_rpm"]), "--speed", str(s["forward_speed_mps"]),
+                        "--depth", str(depth), "--samples", "721", "--json", out], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail("agri knife: " + r.stderr.strip())
+    with open(out) as f:
+        stroke = json.load(f)["stroke"]
+    a0, a1 = stroke[0]["alpha_deg"], stroke[-1]["alpha_deg"]
+
+    def fs(alpha):
+        alpha %= 360.0
+        if alpha < a0 or alpha > a1:
+            return 0.0
+        k = min(len(stroke) - 2, int((alpha - a0) / (a1 - a0) * (len(stroke) - 1)))
+        u = (alpha - stroke[k]["alpha_deg"]) / (stroke[k + 1]["alpha_deg"] - stroke[k]["alpha_deg"])
+        return stroke[k]["fs"] * (1 - u) + stroke[k + 1]["fs"] * u
+
+    angles = [float(a) for a in range(0, 360, 2)]
+    torque = [radius * discs * sum(fs(a + 360.0 / knives * k) for k in range(knives)) for a in angles]
+    with open(os.path.join(dem_dir, "tool.csv")) as f:
+        rows = list(csv.DictReader(f))
+    period = 60.0 / s["rotor_rpm"]
+    t_end = float(rows[-1]["t_s"])
+    rev = [r for r in rows if float(r["t_s"]) > t_end - period]
+    dem_a = [(float(r["t_s"]) - (t_end - period)) / period * 360.0 for r in rev]
+    dem_t = [-float(r["axis_torque_nm"]) for r in rev]
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(8, 4))
+        ax.plot(dem_a, dem_t, label="DEM: driving torque over the pass's last revolution")
+        ax.plot(angles, torque, label="eqs (5)-(9): R x sum of Fs over the knives in the soil")
+        ax.set_xlabel("rotor angle over one revolution (deg)")
+        ax.set_ylabel("torque (N m)")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(dem_dir, "knife_force.png"), dpi=110)
+        plt.close(fig)
+    except ImportError:
+        pass
+    return angles, torque, dem_a, dem_t
+
+
 def main():
     if len(sys.argv) not in (3, 4) or sys.argv[1] not in STUDY:
         raise SystemExit(__doc__)
@@ -62,7 +115,16 @@ def main():
     if not os.path.exists(s["scenario"]):
         fail(f"the scenario {s['scenario']} named in {path} is missing")
     fig = {"straw_cleaning_rate_percent": s["straw_cleaning_rate_percent"]}
-    if machine == "plant":
+    if machine == "cult":
+        import yaml
+        with open(s["scenario"]) as f:
+            depth = float(yaml.safe_load(f)["tool"]["depth"])
+        _, torque, _, dem_t = knife_torque(dem, s, depth)
+        fig = {"soil_breakage_rate_percent": s["worked_soil_breakage_rate_percent"],
+               "bonds_broken_percent": 100.0 * s["bonds_broken"] / max(1, s["bonds"]),
+               "dem_mean_drive_torque_nm": sum(dem_t) / len(dem_t),
+               "analytic_mean_drive_torque_nm": sum(torque) / len(torque)}
+    elif machine == "plant":
         y3, m, fx = equivalent_power_kw(dem, s["rotor_rpm"], s["forward_speed_mps"])
         fig.update({"equivalent_power_kw": y3, "mean_drive_torque_nm": m, "mean_draught_n": fx,
                     "dem_power_kw": s["mean_power_w"] / 1000.0})
@@ -85,6 +147,11 @@ def main():
              "| figure | this run | study |", "| --- | --- | --- |"]
     for k, v in STUDY[machine].items():
         lines.append(f"| {k} | {fig[k]:.2f} | {v:.2f} |")
+    if machine == "cult":
+        lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
+        lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "
+                     f"{fig['analytic_mean_drive_torque_nm']:.1f} N m | |")
+        lines += ["", "![knife force](knife_force.png)"]
     if machine == "plant":
         lines.append(f"| DEM power -(F.v + T.w), kW | {fig['dem_power_kw']:.3f} | |")
     lines += ["", rep["departures"], ""]

@@ -31,7 +31,8 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
 /// silently with its default), naming the file and the key.
 void checkKeys(const YAML::Node& sc, const std::string& file) {
   static const std::map<std::string, std::set<std::string>> known = {
-      {"", {"materials", "seed", "bed", "settle", "straw", "tool", "run", "timestep", "output", "active_region"}},
+      {"", {"materials", "seed", "bed", "settle", "straw", "bonds", "tool", "run", "timestep", "output", "active_region"}},
+      {"bonds", {"species", "gap", "normal_stiffness", "shear_stiffness", "critical_normal", "critical_shear", "radius_ratio"}},
       {"bed", {"length", "width", "tilled_depth", "pan_depth", "radius_min", "radius_max", "tilled_porosity", "pan_porosity"}},
       {"settle", {"ke_per_particle", "max_time", "straw_time"}},
       {"straw", {"mass_per_area", "lengths", "diameter"}},
@@ -126,6 +127,25 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
     c.straw.y1 = bed.width;
     c.straw.seed = bed.seed + 1;
   }
+  if (const YAML::Node bn = sc["bonds"]) {
+    SoilBinConfig::Bonds b;
+    try {
+      b.species = bn["species"] ? bn["species"].as<std::vector<std::string>>() : std::vector<std::string>{"tilled"};
+    } catch (const YAML::Exception&) {
+      throw DemError(file + ": bonds.species must be a list of species names");
+    }
+    b.gap = num(bn, "gap", b.gap, file, "bonds");
+    b.params.normal_stiffness = num(bn, "normal_stiffness", b.params.normal_stiffness, file, "bonds");
+    b.params.shear_stiffness = num(bn, "shear_stiffness", b.params.shear_stiffness, file, "bonds");
+    b.params.critical_normal = num(bn, "critical_normal", b.params.critical_normal, file, "bonds");
+    b.params.critical_shear = num(bn, "critical_shear", b.params.critical_shear, file, "bonds");
+    b.params.radius_ratio = num(bn, "radius_ratio", b.params.radius_ratio, file, "bonds");
+    if (!(b.gap >= 0) || !(b.params.normal_stiffness > 0) || !(b.params.shear_stiffness > 0) ||
+        !(b.params.critical_normal > 0) || !(b.params.critical_shear > 0) || !(b.params.radius_ratio > 0)) {
+      throw DemError(file + ": bonds needs gap >= 0 m and stiffnesses, strengths and radius_ratio > 0");
+    }
+    c.bonds = b;
+  }
   c.tool = sc["tool"];
   c.depth = num(c.tool, "depth", c.depth, file, "tool");
   const YAML::Node run = sc["run"];
@@ -181,6 +201,12 @@ void SoilBinRun::prepare() {
   sim.initialise();
   std::cerr << "[dem] " << sim.particles().size() << " particles, dt = " << sim.dt() << " s; settling\n";
   settle_time_ = settle(sim, cfg_.settle_ke, cfg_.settle_max);
+  if (cfg_.bonds) {
+    for (const auto& name : cfg_.bonds->species) {
+      n_bonds_ += sim.bondTouching(mat_.index(name), cfg_.bonds->params, cfg_.bonds->gap);
+    }
+    std::cerr << "[dem] " << n_bonds_ << " bonds in the settled bed\n";
+  }
   // Tracer sublayers of the settled tilled layer (PLOW eq 15): 0 = the top third. Particles
   // are found by id: the engine sorts its arrays by cell now and then.
   const auto& p = sim.particles();
@@ -310,6 +336,20 @@ SoilBinResults SoilBinRun::measure() const {
     r.burial.push_back(total > 0 ? nlohmann::json(100.0 * mass[0][2] / total) : nlohmann::json(nullptr));
   }
   clodSizes(*sim_, {tilled_, pan_}, r.clod_d, r.clod_m);
+  // Breakage in the worked volume: each soil particle there counts with its clod's size.
+  const auto cl = sim_->clusters();
+  std::map<uint32_t, double> volume;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.species[i] == tilled_ || p.species[i] == pan_) volume[cl[i]] += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
+  }
+  const Box worked{wx.first, wx.second, sy.first, sy.second, mean_surface_ - cfg_.depth, 10.0};
+  double fine = 0.0, all = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if ((p.species[i] != tilled_ && p.species[i] != pan_) || !worked.contains(p.position(i))) continue;
+    all += p.mass[i];
+    if (std::cbrt(6.0 * volume[cl[i]] / M_PI) < 0.025) fine += p.mass[i];
+  }
+  if (all > 0) r.worked_breakage_percent = 100.0 * fine / all;
   return r;
 }
 
@@ -328,7 +368,10 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
   j["flatness_mm"] = r.flatness_mm;
   j["flatness_lines"] = r.flatness_lines;
   j["straw_cleaning_rate_percent"] = r.cleaning_percent ? nlohmann::json(*r.cleaning_percent) : nlohmann::json(nullptr);
+  j["bonds"] = n_bonds_;
   j["bonds_broken"] = sim_->brokenBonds();
+  j["worked_soil_breakage_rate_percent"] =
+      r.worked_breakage_percent ? nlohmann::json(*r.worked_breakage_percent) : nlohmann::json(nullptr);
   j["active_region"] = cfg_.window.enabled;
   j["clods"] = r.clod_d.size();
   j["soil_breakage_rate_percent"] = r.clod_d.empty() ? 0.0 : quality::soilBreakageRate(r.clod_d, r.clod_m);

@@ -301,6 +301,37 @@ class ScenarioReport(Base):
         self.assertIn("| equivalent_power_kw | 1.53 | 9.79 |", md)
         self.assertIn("1000 particles", md)
 
+    def test_cult_breakage_and_knife_torque(self):
+        d = os.path.join(self.tmp, "cult")
+        os.makedirs(d)
+        scen = self.path("cult.yaml", "# CULT test bin\n# Departures from the study: shallow.\n"
+                                      "materials: m.yaml\ntool: {depth: 0.05}\n")
+        summary = {"scenario": scen, "bin_m": [0.75, 0.6, 0.08], "n_particles": 2000, "n_straw": 0,
+                   "simulated_s": 1.0, "wall_s": 30.0, "forward_speed_mps": 0.75, "rotor_rpm": 275.0,
+                   "tool": "cult.urdf rotor_cult", "straw_cleaning_rate_percent": None,
+                   "worked_soil_breakage_rate_percent": 70.0, "bonds": 1000, "bonds_broken": 250,
+                   "mean_power_w": 300.0}
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        with open(os.path.join(d, "tool.csv"), "w") as f:
+            f.write("t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n")
+            for k in range(200):  # 0.4 s: more than one revolution at 275 r/min
+                f.write(f"{0.002 * (k + 1)},-50,0,0,-10,0\n")
+        r = self.run_report("cult", d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(d, "report.json")) as f:
+            fig = json.load(f)["figures"]
+        self.assertEqual(fig["soil_breakage_rate_percent"], 70.0)
+        self.assertEqual(fig["bonds_broken_percent"], 25.0)
+        self.assertAlmostEqual(fig["dem_mean_drive_torque_nm"], 10.0, places=12)
+        # The analytic torque: four discs, knives in the soil for a share of the revolution.
+        with open(os.path.join(d, "knife.json")) as f:
+            stroke = json.load(f)["stroke"]
+        peak = max(p["fs"] for p in stroke)
+        self.assertGreater(fig["analytic_mean_drive_torque_nm"], 0.0)
+        self.assertLess(fig["analytic_mean_drive_torque_nm"], 0.227 * 4 * 4 * peak)
+        self.assertGreater(os.path.getsize(os.path.join(d, "knife_force.png")), 1000)
+
     def test_missing_outputs(self):
         r = self.run_report("plant", os.path.join(self.tmp, "nothing"))
         self.assertNotEqual(r.returncode, 0)
@@ -321,6 +352,9 @@ class DemCli(Base):
         for k in ("n_particles", "n_straw", "dt", "simulated_s", "wall_s", "flatness_mm", "mean_power_w"):
             self.assertTrue(math.isfinite(j[k]), k)
         self.assertGreater(j["n_straw"], 5)
+        # Unbonded soil: every particle is a clod of its own (9-11 mm), all under 25 mm.
+        self.assertEqual(j["bonds"], 0)
+        self.assertEqual(j["worked_soil_breakage_rate_percent"], 100.0)
         for f in ("heightmap_before.csv", "heightmap_after.csv", "tool.csv", "straw_boxes.csv", "tracer_boxes.csv",
                   "straw_before.csv", "straw_after.csv",
                   "clods.csv", "frame_0.vtk", "frame_final.vtk", "summary.json", "final.ckpt"):
@@ -400,6 +434,25 @@ class DemCli(Base):
             self.assertTrue(math.isfinite(float(r["P"])) and math.isfinite(float(r["S"])))
         self.assertNotEqual(rows[0]["P"], rows[1]["P"])  # the points really differ
 
+    def test_bonded_soil(self):
+        out = os.path.join(self.tmp, "bonded")
+        with open(self.scenario(out)) as f:
+            text = f.read()
+        scen = self.path("bonded.yaml", text + "bonds: {species: [tilled, pan], gap: 0.0005, normal_stiffness: 1.0e8, "
+                                               "shear_stiffness: 5.0e7, critical_normal: 1.66e5, critical_shear: 1.66e5}\n")
+        j = json.loads(agri("dem", "run", scen).stdout)
+        self.assertGreater(j["bonds"], 100)
+        # The rotor breaks some bonds, not all: the soil it worked is broken finer than the bin
+        # as a whole, whose unworked soil stays in clods over 25 mm.
+        self.assertGreater(j["bonds_broken"], 0)
+        self.assertLess(j["bonds_broken"], j["bonds"])
+        self.assertLessEqual(j["worked_soil_breakage_rate_percent"], 100.0)
+        self.assertLess(j["soil_breakage_rate_percent"], j["worked_soil_breakage_rate_percent"])
+        with open(os.path.join(out, "clods.csv")) as f:
+            clods = list(csv.DictReader(f))
+        self.assertEqual(len(clods), j["clods"])
+        self.assertTrue(any(float(c["diameter_m"]) > 0.025 for c in clods))
+
     def test_bad_scenarios(self):
         bad = self.path("bad.yaml", "seed: 1\n")
         self.fails_with(["dem", "run", bad], "bad.yaml", "materials")
@@ -409,6 +462,10 @@ class DemCli(Base):
         self.fails_with(["dem", "run", num], "bed.length must be a number")
         typo = self.path("typo.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbed: {{lenght: 0.2}}\n")
         self.fails_with(["dem", "run", typo], 'unknown key "bed.lenght"')
+        bond = self.path("bond.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbonds: {{gap: -0.001}}\n")
+        self.fails_with(["dem", "run", bond], "bond.yaml", "bonds needs gap >= 0")
+        bond2 = self.path("bond2.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbonds: {{species: 3}}\n")
+        self.fails_with(["dem", "run", bond2], "bonds.species must be a list")
         # A tool from the URDF must not also be typed in; a rotor the URDF lacks is named.
         out = os.path.join(self.tmp, "u")
         with open(self.scenario(out)) as f:

@@ -30,6 +30,13 @@ struct SoilBinConfig {
   double settle_ke = 1e-8, settle_max = 0.4, straw_time = 0.15;
   bool has_straw = false;
   StrawSpec straw;
+  /// Bonded (cohesive) soil: the settled bed's touching pairs of these species are bonded.
+  struct Bonds {
+    std::vector<std::string> species;
+    double gap = 0.0005;  ///< m: pairs closer than this are bonded
+    BondParameters params;
+  };
+  std::optional<Bonds> bonds;
   YAML::Node tool;
   double depth = 0.15, distance = 0.3, strip_width = 0.25, box_length = 0.1, land_s = 0.1;
   bool open_entry = true;
@@ -59,6 +66,9 @@ struct SoilBinResults {
   std::vector<double> straw_after;        ///< straw per box
   std::optional<double> cleaning_percent; ///< VRT eq (7) over the boxes; none without straw
   double flatness_mm = 0.0;               ///< VRT eq (8) over the worked strip's lines
+  /// CULT soil breakage rate: the mass share of the soil in the worked volume (worked length,
+  /// strip, from the working depth up) that lies in clods under 25 mm. None: no soil there.
+  std::optional<double> worked_breakage_percent;
   int flatness_lines = 0;
   std::vector<std::vector<double>> profiles;  ///< the transverse lines' heights (m)
   std::vector<double> profile_x;          ///< x of each line (m)
@@ -117,7 +127,7 @@ class SoilBinRun {
   int tilled_ = -1, pan_ = -1, tool_ = -1, straw_ = -1;
   std::vector<int> tracer_;  ///< by particle id: 0 = the settled tilled layer's top third
   double tilled_top_ = 0.0, mean_surface_ = 0.0, settle_time_ = 0.0, t_pass0_ = 0.0;
-  size_t n_straw_ = 0;
+  size_t n_straw_ = 0, n_bonds_ = 0;
   Heightmap before_;
   std::vector<Box> boxes_;
   std::vector<double> straw_before_;
