@@ -79,7 +79,8 @@ add_library(ams_core
   src/dem/soil_bin.cpp
   src/dem/soil_bin_run.cpp
   src/dem/bin_rotor.cpp
-  src/dem/tool_pose_follower.cpp)
+  src/dem/tool_pose_follower.cpp
+  src/dem/plough_body.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}

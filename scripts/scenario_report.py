@@ -2,7 +2,7 @@
 reports, beside the study's values, with the bin, particle count, simulated and wall time and
 the departures listed in the scenario file's header.
 
-Usage: scenario_report.py MACHINE DEM_DIR [OUT_DIR]     MACHINE: plant | vrt | cult
+Usage: scenario_report.py MACHINE DEM_DIR [OUT_DIR]     MACHINE: plant | vrt | cult | plow
 Writes OUT_DIR/report.json and OUT_DIR/report.md (OUT_DIR defaults to DEM_DIR).
 """
 import csv
@@ -16,7 +16,14 @@ STUDY = {
     "plant": {"straw_cleaning_rate_percent": 91.03, "equivalent_power_kw": 9.79},
     "vrt": {"straw_cleaning_rate_percent": 81.95, "flatness_mm": 8.67},
     "cult": {"soil_breakage_rate_percent": 93.8},
+    "plow": {"surface_soil_burial_rate_percent": 91.7},
 }
+
+
+def plow_fitted_burial(theta, dtheta):
+    """PLOW eq (16), the fitted surface-soil burial rate (%), angles in degrees."""
+    return (-133.4 + 2.92 * theta + 36.5 * dtheta - 0.012 * theta * dtheta - 0.11 * theta ** 2
+            - 1.61 * dtheta ** 2)
 HERE = os.path.dirname(os.path.abspath(__file__))
 AGRI = os.environ.get("AGRI", os.path.join(HERE, "..", "_build", "devel", "lib", "agri_machine_stack", "agri"))
 
@@ -115,7 +122,16 @@ def main():
     if not os.path.exists(s["scenario"]):
         fail(f"the scenario {s['scenario']} named in {path} is missing")
     fig = {"straw_cleaning_rate_percent": s["straw_cleaning_rate_percent"]}
-    if machine == "cult":
+    if machine == "plow":
+        import yaml
+        with open(s["scenario"]) as f:
+            pl = yaml.safe_load(f)["tool"]["plough"]
+        boxes = [b for b in s["surface_soil_burial_rate_percent_per_box"] if b is not None]
+        if not boxes:
+            fail("no box held top-layer soil")
+        fig = {"surface_soil_burial_rate_percent": sum(boxes) / len(boxes), "boxes": len(boxes),
+               "eq16_fitted_percent": plow_fitted_burial(float(pl.get("theta", 12)), float(pl.get("delta_theta", 11)))}
+    elif machine == "cult":
         import yaml
         with open(s["scenario"]) as f:
             depth = float(yaml.safe_load(f)["tool"]["depth"])
@@ -147,6 +163,8 @@ def main():
              "| figure | this run | study |", "| --- | --- | --- |"]
     for k, v in STUDY[machine].items():
         lines.append(f"| {k} | {fig[k]:.2f} | {v:.2f} |")
+    if machine == "plow":
+        lines.append(f"| eq (16) fitted at this theta, delta_theta | | {fig['eq16_fitted_percent']:.2f} |")
     if machine == "cult":
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "

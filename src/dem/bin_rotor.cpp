@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "agri_machine_stack/dem/plough_body.hpp"
 #include "agri_machine_stack/dem/urdf_tool.hpp"
 #include "agri_machine_stack/machine/machine_description.hpp"
 
@@ -86,6 +87,42 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     r = u;
     if (!(r.speed > 0)) throw DemError(file + ": tool.speed must be > 0 m/s");
     return r;
+  } else if (tl && tl["plough"]) {
+    // The PLOW study's plough body from its ruled-surface equations: a tool that does not turn.
+    for (const char* typed : {"radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm"}) {
+      if (tl[typed]) throw DemError(file + ": tool." + typed + " does not apply to tool.plough; remove it");
+    }
+    const YAML::Node pl = tl["plough"];
+    PloughBodySpec ps;
+    for (const auto& kv : pl) {
+      const std::string k = kv.first.as<std::string>();
+      if (k != "theta" && k != "delta_theta" && k != "scale" && k != "width") {
+        throw DemError(file + ": unknown key \"tool.plough." + k + "\" (theta, delta_theta, scale, width)");
+      }
+    }
+    auto pnum = [&](const char* key, double def) {
+      try {
+        return pl[key] ? pl[key].as<double>() : def;
+      } catch (const YAML::Exception&) {
+        throw DemError(file + ": tool.plough." + key + " must be a number");
+      }
+    };
+    ps.theta_deg = pnum("theta", ps.theta_deg);
+    ps.delta_theta_deg = pnum("delta_theta", ps.delta_theta_deg);
+    ps.scale = pnum("scale", ps.scale);
+    ps.working_width = pnum("width", ps.working_width);
+    try {
+      tris = ploughBodyMesh(ps);
+    } catch (const DemError& e) {
+      throw DemError(file + ": tool.plough: " + e.what());
+    }
+    r.omega = 0.0;
+    r.radius = 0.0;  // the forward reach of the body from its frame origin, for the worked length
+    for (const auto& t : tris) {
+      for (const Vec3* v : {&t.a, &t.b, &t.c}) r.radius = std::max(r.radius, std::abs(v->x()));
+    }
+    r.source = "plough body theta " + std::to_string(ps.theta_deg) + " deg, delta_theta " +
+               std::to_string(ps.delta_theta_deg) + " deg, scale " + std::to_string(ps.scale);
   } else {
     // Typed-in plates: `blades` opposed plates, outer edge on the tip radius.
     r.radius = num(tl, "radius", 0.10, file);

@@ -36,7 +36,7 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"bed", {"length", "width", "tilled_depth", "pan_depth", "radius_min", "radius_max", "tilled_porosity", "pan_porosity"}},
       {"settle", {"ke_per_particle", "max_time", "straw_time"}},
       {"straw", {"mass_per_area", "lengths", "diameter"}},
-      {"tool", {"urdf", "rotor", "radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm", "speed",
+      {"tool", {"urdf", "rotor", "plough", "radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm", "speed",
                 "depth", "start_x", "y"}},
       {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry"}},
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
@@ -212,7 +212,7 @@ void SoilBinRun::prepare() {
   const auto& p = sim.particles();
   tracer_.assign(p.size(), -1);
   auto inBed = [&](size_t i) { return p.id[i] >= info_.first && p.id[i] < info_.first + info_.count; };
-  double tilled_bottom = 1e9;
+  double& tilled_bottom = tilled_bottom_;
   for (size_t i = 0; i < p.size(); ++i) {
     if (!inBed(i) || p.species[i] != tilled_) continue;
     tilled_top_ = std::max(tilled_top_, p.z[i]);
@@ -316,9 +316,10 @@ SoilBinResults SoilBinRun::measure() const {
   r.flatness_lines = static_cast<int>(r.profiles.size());
   r.flatness_mm = r.profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(r.profiles);
   // Tracer-layer masses per box: for each tracer sublayer (0 = the settled tilled layer's
-  // top third), its mass in the top, middle and bottom third of the box depth (floor to the
-  // settled tilled top). Surface-soil burial (PLOW eq 15): layer 0 in the bottom third over
-  // all of layer 0 in the box.
+  // top third), its mass in the top, middle and bottom third of the settled tilled layer's
+  // depth (anything below its bottom third, into the furrow, counts as bottom). Surface-soil
+  // burial (PLOW eq 15): layer 0 in the bottom third over all of layer 0 in the box.
+  const double third = (tilled_top_ - tilled_bottom_) / 3.0;
   const auto& p = sim_->particles();
   r.burial = nlohmann::json::array();
   for (const auto& box : boxes_) {
@@ -328,8 +329,8 @@ SoilBinResults SoilBinRun::measure() const {
       if (id >= tracer_.size() || tracer_[id] < 0) continue;
       const Vec3 x = p.position(i);
       if (!box.contains(x)) continue;
-      const int third = x.z() < tilled_top_ / 3.0 ? 2 : (x.z() < 2.0 * tilled_top_ / 3.0 ? 1 : 0);
-      mass[tracer_[id]][third] += p.mass[i];
+      const int k = x.z() < tilled_bottom_ + third ? 2 : (x.z() < tilled_bottom_ + 2.0 * third ? 1 : 0);
+      mass[tracer_[id]][k] += p.mass[i];
     }
     r.tracer_mass.push_back(mass);
     const double total = mass[0][0] + mass[0][1] + mass[0][2];

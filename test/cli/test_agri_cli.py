@@ -332,6 +332,27 @@ class ScenarioReport(Base):
         self.assertLess(fig["analytic_mean_drive_torque_nm"], 0.227 * 4 * 4 * peak)
         self.assertGreater(os.path.getsize(os.path.join(d, "knife_force.png")), 1000)
 
+    def test_plow_burial_beside_eq16(self):
+        d = os.path.join(self.tmp, "plow")
+        os.makedirs(d)
+        scen = self.path("plow.yaml", "# PLOW test bin\n# Departures from the study: half scale.\n"
+                                      "materials: m.yaml\ntool: {plough: {theta: 10, delta_theta: 9}}\n")
+        summary = {"scenario": scen, "bin_m": [0.9, 0.55, 0.125], "n_particles": 3000, "n_straw": 0,
+                   "simulated_s": 0.7, "wall_s": 20.0, "forward_speed_mps": 1.1, "rotor_rpm": 0.0,
+                   "tool": "plough body", "straw_cleaning_rate_percent": None,
+                   "surface_soil_burial_rate_percent_per_box": [80.0, None, 60.0]}
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        r = self.run_report("plow", d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(d, "report.json")) as f:
+            fig = json.load(f)["figures"]
+        self.assertEqual(fig["surface_soil_burial_rate_percent"], 70.0)  # the boxes with top-layer soil
+        self.assertEqual(fig["boxes"], 2)
+        # eq (16) at theta = 10, delta_theta = 9 deg, by hand.
+        eq16 = -133.4 + 2.92 * 10 + 36.5 * 9 - 0.012 * 90 - 0.11 * 100 - 1.61 * 81
+        self.assertAlmostEqual(fig["eq16_fitted_percent"], eq16, places=9)
+
     def test_missing_outputs(self):
         r = self.run_report("plant", os.path.join(self.tmp, "nothing"))
         self.assertNotEqual(r.returncode, 0)

@@ -126,7 +126,7 @@ class SoilBinRun {
   BedInfo info_;
   int tilled_ = -1, pan_ = -1, tool_ = -1, straw_ = -1;
   std::vector<int> tracer_;  ///< by particle id: 0 = the settled tilled layer's top third
-  double tilled_top_ = 0.0, mean_surface_ = 0.0, settle_time_ = 0.0, t_pass0_ = 0.0;
+  double tilled_top_ = 0.0, tilled_bottom_ = 1e9, mean_surface_ = 0.0, settle_time_ = 0.0, t_pass0_ = 0.0;
   size_t n_straw_ = 0, n_bonds_ = 0;
   Heightmap before_;
   std::vector<Box> boxes_;
