@@ -131,6 +131,8 @@ def main():
             fail("no box held top-layer soil")
         fig = {"surface_soil_burial_rate_percent": sum(boxes) / len(boxes), "boxes": len(boxes),
                "eq16_fitted_percent": plow_fitted_burial(float(pl.get("theta", 12)), float(pl.get("delta_theta", 11)))}
+        if s.get("straw_burial_rate_percent") is not None:
+            fig["straw_burial_rate_percent"] = s["straw_burial_rate_percent"]
     elif machine == "cult":
         import yaml
         with open(s["scenario"]) as f:
@@ -165,6 +167,8 @@ def main():
         lines.append(f"| {k} | {fig[k]:.2f} | {v:.2f} |")
     if machine == "plow":
         lines.append(f"| eq (16) fitted at this theta, delta_theta | | {fig['eq16_fitted_percent']:.2f} |")
+        if "straw_burial_rate_percent" in fig:
+            lines.append(f"| straw burial rate | {fig['straw_burial_rate_percent']:.2f} | |")
     if machine == "cult":
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "

@@ -249,6 +249,7 @@ void SoilBinRun::prepare() {
     boxes_.push_back({x, x + cfg_.box_length, sy.first, sy.second, -1.0, 10.0});
   }
   straw_before_ = strawNow();
+  surface_straw_before_ = surfaceStrawMass(before_);
   rotor_.z_bottom = mean_surface_ - cfg_.depth;
   sim.addTool(rotor_.mesh);
   // The rotor enters through the bin's open start: the x = 0 end wall goes before the pass
@@ -281,6 +282,24 @@ std::vector<double> SoilBinRun::strawNow() const {
   std::vector<double> n;
   for (const auto& b : boxes_) n.push_back(static_cast<double>(strawInBox(*sim_, b).first));
   return n;
+}
+
+double SoilBinRun::surfaceStrawMass(const Heightmap& h) const {
+  const auto wx = workedX();
+  const auto sy = stripY();
+  double m = 0.0;
+  for (const auto& c : sim_->clumps()) {
+    if (c.x.x() < wx.first || c.x.x() >= wx.second || c.x.y() < sy.first || c.x.y() >= sy.second) continue;
+    const int i = static_cast<int>(std::floor((c.x.x() - h.x0) / h.cell));
+    const int j = static_cast<int>(std::floor((c.x.y() - h.y0) / h.cell));
+    bool on_top = true;  // a cell without soil has nothing above the straw
+    if (i >= 0 && i < h.nx && j >= 0 && j < h.ny) {
+      const size_t k = static_cast<size_t>(j) * h.nx + i;
+      if (h.valid[k]) on_top = c.x.z() >= h.height[k] - cfg_.straw.diameter;
+    }
+    if (on_top) m += c.mass;
+  }
+  return m;
 }
 
 SoilBinResults SoilBinRun::measure() const {
@@ -351,6 +370,9 @@ SoilBinResults SoilBinRun::measure() const {
     if (std::cbrt(6.0 * volume[cl[i]] / M_PI) < 0.025) fine += p.mass[i];
   }
   if (all > 0) r.worked_breakage_percent = 100.0 * fine / all;
+  if (surface_straw_before_ > 0) {
+    r.straw_burial_percent = quality::strawBurialRate(surface_straw_before_, surfaceStrawMass(r.surface));
+  }
   return r;
 }
 
@@ -369,6 +391,9 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
   j["flatness_mm"] = r.flatness_mm;
   j["flatness_lines"] = r.flatness_lines;
   j["straw_cleaning_rate_percent"] = r.cleaning_percent ? nlohmann::json(*r.cleaning_percent) : nlohmann::json(nullptr);
+  j["straw_burial_rate_percent"] =
+      r.straw_burial_percent ? nlohmann::json(*r.straw_burial_percent) : nlohmann::json(nullptr);
+  j["surface_straw_before_kg"] = surface_straw_before_;
   j["bonds"] = n_bonds_;
   j["bonds_broken"] = sim_->brokenBonds();
   j["worked_soil_breakage_rate_percent"] =
@@ -416,6 +441,7 @@ void SoilBinRun::writeAfter(const SoilBinResults& r, const std::string& dir) con
          << eta << "\n";
   }
   std::ofstream tracer_csv(dir + "/tracer_boxes.csv");
+  tracer_csv.precision(12);  // masses of a few grams: eq (15) recomputed from them agrees to 1e-9
   tracer_csv << "box,x0_m,x1_m,layer,mass_top_third_kg,mass_middle_third_kg,mass_bottom_third_kg\n";
   for (size_t b = 0; b < boxes_.size(); ++b) {
     for (int l = 0; l < 3; ++l) {

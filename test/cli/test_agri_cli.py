@@ -340,7 +340,7 @@ class ScenarioReport(Base):
         summary = {"scenario": scen, "bin_m": [0.9, 0.55, 0.125], "n_particles": 3000, "n_straw": 0,
                    "simulated_s": 0.7, "wall_s": 20.0, "forward_speed_mps": 1.1, "rotor_rpm": 0.0,
                    "tool": "plough body", "straw_cleaning_rate_percent": None,
-                   "surface_soil_burial_rate_percent_per_box": [80.0, None, 60.0]}
+                   "surface_soil_burial_rate_percent_per_box": [80.0, None, 60.0], "straw_burial_rate_percent": 40.0}
         with open(os.path.join(d, "summary.json"), "w") as f:
             json.dump(summary, f)
         r = self.run_report("plow", d)
@@ -352,6 +352,7 @@ class ScenarioReport(Base):
         # eq (16) at theta = 10, delta_theta = 9 deg, by hand.
         eq16 = -133.4 + 2.92 * 10 + 36.5 * 9 - 0.012 * 90 - 0.11 * 100 - 1.61 * 81
         self.assertAlmostEqual(fig["eq16_fitted_percent"], eq16, places=9)
+        self.assertEqual(fig["straw_burial_rate_percent"], 40.0)
 
     def test_missing_outputs(self):
         r = self.run_report("plant", os.path.join(self.tmp, "nothing"))
@@ -373,6 +374,12 @@ class DemCli(Base):
         for k in ("n_particles", "n_straw", "dt", "simulated_s", "wall_s", "flatness_mm", "mean_power_w"):
             self.assertTrue(math.isfinite(j[k]), k)
         self.assertGreater(j["n_straw"], 5)
+        # Straw burial: the straw on the worked strip's surface before (all of it lies on top
+        # then) is a part of all the straw; the rate is a share of it.
+        straw_mass = sum(float(r["mass_kg"]) for r in csv.DictReader(open(os.path.join(out, "straw_before.csv"))))
+        self.assertGreater(j["surface_straw_before_kg"], 0.0)
+        self.assertLessEqual(j["surface_straw_before_kg"], straw_mass + 1e-12)
+        self.assertLessEqual(j["straw_burial_rate_percent"], 100.0)
         # Unbonded soil: every particle is a clod of its own (9-11 mm), all under 25 mm.
         self.assertEqual(j["bonds"], 0)
         self.assertEqual(j["worked_soil_breakage_rate_percent"], 100.0)

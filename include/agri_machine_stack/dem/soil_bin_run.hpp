@@ -69,6 +69,10 @@ struct SoilBinResults {
   /// CULT soil breakage rate: the mass share of the soil in the worked volume (worked length,
   /// strip, from the working depth up) that lies in clods under 25 mm. None: no soil there.
   std::optional<double> worked_breakage_percent;
+  /// PLOW straw burial rate: the share of the straw mass on the surface of the worked strip
+  /// before the pass that is no longer on it (a straw is on the surface when its centre lies
+  /// less than one straw diameter below the surface height of its cell). None: no straw.
+  std::optional<double> straw_burial_percent;
   int flatness_lines = 0;
   std::vector<std::vector<double>> profiles;  ///< the transverse lines' heights (m)
   std::vector<double> profile_x;          ///< x of each line (m)
@@ -109,6 +113,8 @@ class SoilBinRun {
   Heightmap surface(double max_speed) const;
   /// Straw per measuring box now.
   std::vector<double> strawNow() const;
+  /// Straw mass (kg) on the surface of the worked strip, against the surface `h`.
+  double surfaceStrawMass(const Heightmap& h) const;
   /// Every measurement at this moment.
   SoilBinResults measure() const;
   /// The summary's bin and measurement fields (the caller adds timing and tool figures).
@@ -131,6 +137,7 @@ class SoilBinRun {
   Heightmap before_;
   std::vector<Box> boxes_;
   std::vector<double> straw_before_;
+  double surface_straw_before_ = 0.0;
 };
 
 /// Writes a heightmap as x_m,y_m,z_m rows (empty cells blank).
