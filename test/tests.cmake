@@ -6,7 +6,7 @@ set(AMS_UNIT_TESTS
   test_trochoid_trail test_csv_table test_model_terms test_regression test_designs
   test_desirability test_categorical_anova test_fitted_model test_sweep_runner test_scenario
   test_operating_point_advisor test_seed_meter test_seed_spacing test_seedbed_indices
-  test_row_unit_simulator test_seeding_monitor test_dem_contacts test_jkr_cohesion test_urdf_tool test_active_region test_dem_checkpoint test_tool_pose_follower test_knife_force test_plough_body
+  test_row_unit_simulator test_seeding_monitor test_dem_contacts test_jkr_cohesion test_urdf_tool test_active_region test_dem_checkpoint test_tool_pose_follower test_knife_force test_plough_body test_neighbor_list
   test_parallel_bond test_clump test_tool_mesh test_soil_bin
   test_angle_of_repose)
 foreach(t ${AMS_UNIT_TESTS})

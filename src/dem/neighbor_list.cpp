@@ -48,20 +48,40 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen)
   const auto [xmin, xmax] = std::minmax_element(p.x.begin(), p.x.end());
   const auto [ymin, ymax] = std::minmax_element(p.y.begin(), p.y.end());
   const auto [zmin, zmax] = std::minmax_element(p.z.begin(), p.z.end());
-  const double ox = *xmin, oy = *ymin, oz = *zmin;
-  const int nx = std::max(1, static_cast<int>((*xmax - ox) / cell) + 1);
-  const int ny = std::max(1, static_cast<int>((*ymax - oy) / cell) + 1);
-  const int nz = std::max(1, static_cast<int>((*zmax - oz) / cell) + 1);
+  double ox = *xmin, oy = *ymin, oz = *zmin, hx = *xmax, hy = *ymax, hz = *zmax;
+  auto cellsOver = [&](double lo, double hi) { return std::max(1, static_cast<int>((hi - lo) / cell) + 1); };
+  const double full = static_cast<double>(cellsOver(ox, hx)) * cellsOver(oy, hy) * cellsOver(oz, hz);
+  if (full > 32.0 * n + 1e5) {
+    // A few particles far from the rest (soil thrown out of an open bin) would stretch the
+    // grid over empty space (tens of millions of cells, each rebuild). The grid then covers
+    // the 0.5-99.5 % range of each axis and the particles beyond go to its edge cells: pairs
+    // stay exact (clamping keeps particles in reach in the same or neighbouring cells, and
+    // every candidate is distance-checked), only the edge cells hold more.
+    const size_t k = n / 200;
+    auto range = [&](const std::vector<double>& v, double& lo, double& hi) {
+      std::vector<double> s(v);
+      std::nth_element(s.begin(), s.begin() + k, s.end());
+      lo = s[k];
+      std::nth_element(s.begin(), s.begin() + (n - 1 - k), s.end());
+      hi = s[n - 1 - k];
+    };
+    range(p.x, ox, hx);
+    range(p.y, oy, hy);
+    range(p.z, oz, hz);
+    ++capped_builds_;
+  }
+  const int nx = cellsOver(ox, hx), ny = cellsOver(oy, hy), nz = cellsOver(oz, hz);
   const size_t ncell = static_cast<size_t>(nx) * ny * nz;
+  cells_ = ncell;
   std::vector<uint32_t> cell_of(n);
   std::vector<int> cx(n), cy(n), cz(n);
   cell_start_.assign(ncell + 1, 0);
   // x slowest: cells (and a cell-ordered particle array) run along the bin's length.
   auto index = [&](int ix, int iy, int iz) { return (static_cast<size_t>(ix) * ny + iy) * nz + iz; };
   for (size_t i = 0; i < n; ++i) {
-    cx[i] = std::min(nx - 1, static_cast<int>((p.x[i] - ox) / cell));
-    cy[i] = std::min(ny - 1, static_cast<int>((p.y[i] - oy) / cell));
-    cz[i] = std::min(nz - 1, static_cast<int>((p.z[i] - oz) / cell));
+    cx[i] = std::clamp(static_cast<int>(std::floor((p.x[i] - ox) / cell)), 0, nx - 1);
+    cy[i] = std::clamp(static_cast<int>(std::floor((p.y[i] - oy) / cell)), 0, ny - 1);
+    cz[i] = std::clamp(static_cast<int>(std::floor((p.z[i] - oz) / cell)), 0, nz - 1);
     cell_of[i] = static_cast<uint32_t>(index(cx[i], cy[i], cz[i]));
     ++cell_start_[cell_of[i] + 1];
   }

@@ -47,6 +47,10 @@ class NeighborList {
   double skin() const { return skin_; }
   double range() const { return range_; }
   long builds() const { return builds_; }
+  /// Cells of the last build's grid, and how many builds capped the grid to the bulk of the
+  /// particles (far outliers on its edge cells).
+  size_t cells() const { return cells_; }
+  long cappedBuilds() const { return capped_builds_; }
 
  private:
   double skin_, range_;
@@ -55,7 +59,8 @@ class NeighborList {
   std::vector<uint8_t> held_;
   std::vector<double> x0_, y0_, z0_;
   std::vector<uint32_t> cell_start_, cell_items_;
-  long builds_ = 0;
+  long builds_ = 0, capped_builds_ = 0;
+  size_t cells_ = 0;
 };
 
 }  // namespace dem
