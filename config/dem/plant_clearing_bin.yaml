@@ -2,7 +2,7 @@
 # 3 helix starts, 625 r/min, 9.9 km/h (2.75 m/s). The rotor is rotor_clear_1 of
 # urdf/plant.urdf (tooth radius 360 mm, 4 tooth rows 90 mm apart, 3 starts). Keys, units and
 # defaults as in vrt_soil_bin.yaml. Report: scripts/scenario_report.py plant.
-# Departures from the study (to run in about 20 min on 2 cores): bin 1.1 x 0.5 x 0.05 m
+# Departures from the study (to run in about 8 min on 2 cores): bin 1.1 x 0.5 x 0.05 m
 # instead of 5 x 2.5 x 0.15 m; soil 40 mm over a 10 mm pan; straw the VRT study's 749.62 g/m^2
 # of 10 cm pieces (CHOSEN: the PLANT study prints no straw load); teeth 20 mm into the soil
 # (CHOSEN: the study gives no tooth depth); the spreading plates are not modelled (the URDF
