@@ -80,7 +80,8 @@ add_library(ams_core
   src/dem/soil_bin_run.cpp
   src/dem/bin_rotor.cpp
   src/dem/tool_pose_follower.cpp
-  src/dem/plough_body.cpp)
+  src/dem/plough_body.cpp
+  src/dem/seed_placement.cpp)
 target_include_directories(ams_core PUBLIC include)
 target_include_directories(ams_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ams_core PUBLIC ${urdfdom_LIBRARIES} ${GeographicLib_LIBRARIES}
@@ -101,7 +102,8 @@ add_library(ams_ros
   src/ros/seedbed_quality_node.cpp
   src/ros/field_trial_report_node.cpp
   src/ros/dem_ros_converter.cpp
-  src/ros/dem_soil_node.cpp)
+  src/ros/dem_soil_node.cpp
+  src/ros/dem_soil_seeding.cpp)
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)

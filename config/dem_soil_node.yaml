@@ -19,3 +19,6 @@ stop_after: 0.0              # s of pass time, default 0 (never): checkpoint and
 linger: 2.0                  # s simulated, default 2: the clock runs on after the report so that the monitors (1 Hz by default, also on a replay of the bag) publish on the final figures
 wall_rate: 200.0             # Hz of wall time, default 200: ticks of the timer that advances the clock (one clock step per tick at most)
 # mesh_root: ""              # path, default <scenario folder>/../..: where package:// mesh URLs in the implement URDF resolve
+seed_row: 0                  # planter row, default 0 (none): after the pass, that row's seed_drops (planter_sim_node) fall into the bin; needs the scenario's seeding section, the row's seed_<row> link in the implement URDF and nominal_spacing (config/planter_settings.yaml)
+seeding_timeout: 5.0         # s simulated, default 5: the seeding ends (with a warning) when the row has not passed the bin's end this long after the pass
+seed_rest_speed: 0.01        # m/s, default 0.01: the seeding ends once the row has left the bin, seeding.settle_s has passed and every seed is slower than this

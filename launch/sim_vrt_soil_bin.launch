@@ -14,38 +14,18 @@
   <arg name="record" default=""/>                 <!-- bag path; empty: no bag -->
   <arg name="tf_timeout" default="30"/>           <!-- s of wall time -->
   <arg name="rviz" default="false"/>
-  <arg name="pkg" value="$(find agri_machine_stack)"/>
-  <param name="use_sim_time" value="true"/>
-
-  <include file="$(arg pkg)/launch/machine.launch">
+  <include file="$(find agri_machine_stack)/launch/soil_bin.launch">
     <arg name="machine" value="vrt"/>
+    <arg name="rotor_link" value="rotor_1"/>
+    <arg name="speed" value="$(arg speed)"/>
     <arg name="rotor_rpm" value="$(arg rotor_rpm)"/>
     <arg name="working_depth" value="$(arg working_depth)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="output_dir" value="$(arg output_dir)"/>
+    <arg name="resume" value="$(arg resume)"/>
+    <arg name="stop_after" value="$(arg stop_after)"/>
+    <arg name="record" value="$(arg record)"/>
+    <arg name="tf_timeout" value="$(arg tf_timeout)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
-  <!-- Constant forward speed on the simulated clock, longer than any bin. -->
-  <node pkg="agri_machine_stack" type="pass_driver.py" name="drive">
-    <param name="speed" value="$(arg speed)" type="double"/>
-    <param name="straight_length" value="1000.0"/>
-    <param name="turn_angle" value="0.0"/>
-    <param name="settle" value="0.0"/>
-  </node>
-  <node pkg="agri_machine_stack" type="dem_soil_node" name="dem_soil" required="true" output="screen">
-    <rosparam command="load" file="$(arg pkg)/config/dem_soil_node.yaml"/>
-    <param name="scenario" value="$(arg scenario)"/>
-    <param name="output_dir" value="$(arg output_dir)"/>
-    <param name="resume" value="$(arg resume)"/>
-    <param name="stop_after" value="$(arg stop_after)" type="double"/>
-    <param name="tf_timeout" value="$(arg tf_timeout)" type="double"/>
-  </node>
-  <!-- Seedbed quality on the DEM's profiles and straw counts, over every profile line. -->
-  <node pkg="agri_machine_stack" type="seedbed_quality_node" name="seedbed_quality" output="screen">
-    <rosparam command="load" file="$(arg pkg)/config/seedbed_quality_node.yaml"/>
-    <param name="profile_lines" value="100000"/>
-    <param name="rate" value="10.0"/>
-    <remap from="seedbed/profile_cloud" to="soil/profile"/>
-    <remap from="seedbed/straw" to="soil/straw"/>
-  </node>
-  <node if="$(eval record != '')" pkg="rosbag" type="record" name="recorder"
-        args="-a -x '/soil/markers|/clock' -O $(arg record)"/>
 </launch>

@@ -4,6 +4,7 @@ species:
   tilled: {density: 1850, shear_modulus: 1.0e6, poisson: 0.38}   # soil
   pan:    {density: 1850, shear_modulus: 1.0e6, poisson: 0.38}   # CHOSEN: the pan as the soil
   straw:  {density: 241,  shear_modulus: 1.0e6, poisson: 0.4}    # straw
+  seed:   {density: 1200, shear_modulus: 1.0e6, poisson: 0.25}   # soybean seed (CHOSEN: typical soybean DEM density and Poisson ratio; the modulus reduced as the soil's)
 interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain Hertz)
   - {a: tilled, b: tilled, restitution: 0.6, friction: 0.6, rolling_friction: 0.4}     # soil-soil
   - {a: tilled, b: pan,    restitution: 0.6, friction: 0.6, rolling_friction: 0.4}     # soil-soil
@@ -14,4 +15,11 @@ interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain He
   - {a: pan,    b: straw,  restitution: 0.18, friction: 0.52, rolling_friction: 0.32, surface_energy: 0.1}  # soil-straw  (JKR gamma 0.1 J/m^2 CHOSEN: the study uses JKR soil-straw but prints no value)
   - {a: straw,  b: tool,   restitution: 0.34, friction: 0.32, rolling_friction: 0.015} # straw-steel
   - {a: straw,  b: straw,  restitution: 0.23, friction: 0.45, rolling_friction: 0.25}  # straw-straw
+  # Seeds (dem_soil_node's seeding phase); CHOSEN: the PLANT study prints no seed parameters,
+  # these are typical soybean values of the DEM literature.
+  - {a: seed,   b: tilled, restitution: 0.3, friction: 0.5, rolling_friction: 0.1}    # seed-soil
+  - {a: seed,   b: pan,    restitution: 0.3, friction: 0.5, rolling_friction: 0.1}    # seed-soil
+  - {a: seed,   b: straw,  restitution: 0.4, friction: 0.4, rolling_friction: 0.05}   # seed-straw
+  - {a: seed,   b: tool,   restitution: 0.5, friction: 0.3, rolling_friction: 0.01}   # seed-steel
+  - {a: seed,   b: seed,   restitution: 0.6, friction: 0.1, rolling_friction: 0.01}   # seed-seed
   - {a: tool,   b: tool,   restitution: 0.5, friction: 0.5, rolling_friction: 0.0}    # never in contact

@@ -31,7 +31,7 @@ bool NeighborList::needsRebuild(const Particles& p) const {
   return x0_.size() != p.size() || maxDisplacement(p) > 0.5 * skin_;
 }
 
-void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen) {
+void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen, const std::vector<uint8_t>* parked) {
   ++builds_;
   const size_t n = p.size();
   x0_ = p.x;
@@ -45,10 +45,19 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen)
   if (n < 2) return;
   const double rmax = *std::max_element(p.radius.begin(), p.radius.end());
   const double cell = 2.0 * rmax + skin_ + range_;
-  const auto [xmin, xmax] = std::minmax_element(p.x.begin(), p.x.end());
-  const auto [ymin, ymax] = std::minmax_element(p.y.begin(), p.y.end());
-  const auto [zmin, zmax] = std::minmax_element(p.z.begin(), p.z.end());
-  double ox = *xmin, oy = *ymin, oz = *zmin, hx = *xmax, hy = *ymax, hz = *zmax;
+  double ox = 1e300, oy = 1e300, oz = 1e300, hx = -1e300, hy = -1e300, hz = -1e300;
+  const bool skip = parked && parked->size() == n;
+  for (int pass = 0; pass < 2 && hx < ox; ++pass) {  // every particle when all are parked
+    for (size_t i = 0; i < n; ++i) {
+      if (pass == 0 && skip && (*parked)[i]) continue;
+      ox = std::min(ox, p.x[i]);
+      hx = std::max(hx, p.x[i]);
+      oy = std::min(oy, p.y[i]);
+      hy = std::max(hy, p.y[i]);
+      oz = std::min(oz, p.z[i]);
+      hz = std::max(hz, p.z[i]);
+    }
+  }
   auto cellsOver = [&](double lo, double hi) { return std::max(1, static_cast<int>((hi - lo) / cell) + 1); };
   const double full = static_cast<double>(cellsOver(ox, hx)) * cellsOver(oy, hy) * cellsOver(oz, hz);
   if (full > 32.0 * n + 1e5) {
@@ -57,13 +66,17 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen)
     // the 0.5-99.5 % range of each axis and the particles beyond go to its edge cells: pairs
     // stay exact (clamping keeps particles in reach in the same or neighbouring cells, and
     // every candidate is distance-checked), only the edge cells hold more.
-    const size_t k = n / 200;
     auto range = [&](const std::vector<double>& v, double& lo, double& hi) {
-      std::vector<double> s(v);
+      std::vector<double> s;
+      for (size_t i = 0; i < n; ++i) {
+        if (!skip || !(*parked)[i]) s.push_back(v[i]);
+      }
+      if (s.empty()) s = v;
+      const size_t m = s.size(), k = m / 200;
       std::nth_element(s.begin(), s.begin() + k, s.end());
       lo = s[k];
-      std::nth_element(s.begin(), s.begin() + (n - 1 - k), s.end());
-      hi = s[n - 1 - k];
+      std::nth_element(s.begin(), s.begin() + (m - 1 - k), s.end());
+      hi = s[m - 1 - k];
     };
     range(p.x, ox, hx);
     range(p.y, oy, hy);

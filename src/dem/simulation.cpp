@@ -564,6 +564,7 @@ StepStats Simulation::step() {
   // first, LIGGGHTS atom_modify sort), forces, second half kick, blow-up check.
   StepStats s;
   const double moved2 = kickDrift();
+  retireLeavers();
   const ActiveRegionOptions& ar = opt_.active_region;
   if (ar.enabled && ar.update_every > 0 && step_ % ar.update_every == 0 && updateActiveRegion()) {
     buildNeighbors();  // at fixed step numbers (like the sorting below), when the set changed
@@ -572,7 +573,7 @@ StepStats Simulation::step() {
   if (opt_.reorder_every > 0 && step_ > 0 && step_ % opt_.reorder_every == 0) {
     reorderByCell();  // at fixed step numbers, so a restart reorders where the run did
     s.rebuilt = true;
-  } else if (moved2 > 0.25 * nl_->skin() * nl_->skin()) {
+  } else if (rebuild_pending_ || moved2 > 0.25 * nl_->skin() * nl_->skin()) {
     buildNeighbors();
     s.rebuilt = true;
   }

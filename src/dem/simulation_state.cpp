@@ -1,6 +1,8 @@
 // Simulation state kept across a restart or a reordering: contact history out and in,
 // restore from a checkpoint, and sorting the particles by cell.
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "agri_machine_stack/dem/simulation.hpp"
 
@@ -28,6 +30,10 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt,
     remapTopology(to_new);
   }
   p_ = std::move(p);
+  // Lost particles are found again below (outside the domain, parked) before the list.
+  lost_.clear();
+  lost_count_ = 0;
+  lost_mass_ = 0.0;
   moves_dirty_ = true;
   t_ = t;
   step_ = step;
@@ -38,6 +44,7 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt,
   } else {
     updateActiveRegion();
   }
+  retireLeavers();
   buildNeighbors();
   wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
   wall_held_.assign(p_.size() * walls_.size(), 0);
@@ -104,6 +111,7 @@ void Simulation::reorderByCell() {
   rows(wall_held_, walls_.size());
   rows(tool_shear_, tools_.size());
   rows(frozen_, 1);
+  if (lost_.size() == n) rows(lost_, 1);
   p_.permute(order);
   remapTopology(to_new);
   makeNeighborList();
@@ -129,6 +137,29 @@ Simulation::History Simulation::history() const {
     }
   }
   return h;
+}
+
+size_t Simulation::addParticle(const Vec3& p, double r, double density, int species, const Vec3& v) {
+  if (species < 0 || static_cast<size_t>(species) >= mat_.count()) throw DemError("addParticle: species " + std::to_string(species) + " unknown");
+  if (!(r > 0) || !(density > 0) || !p.allFinite() || !v.allFinite()) {
+    throw DemError("addParticle: needs radius > 0 m, density > 0 kg/m^3 and a finite position and velocity (radius " +
+                   std::to_string(r) + ", density " + std::to_string(density) + ")");
+  }
+  const size_t i = p_.add(p, r, density, species, v);
+  clump_of_.resize(p_.size(), -1);
+  sizeHistory();
+  moves_dirty_ = true;
+  rebuild_pending_ = true;
+  return i;
+}
+
+void Simulation::setTimeStep(double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw DemError("time step must be > 0 s and finite, not " + std::to_string(dt));
+  dt_ = dt;
+}
+
+double Simulation::rayleighStep(int species, double radius) const {
+  return opt_.rayleigh_fraction * rayleighTime(mat_.species(species), radius);
 }
 
 }  // namespace dem

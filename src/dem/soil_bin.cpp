@@ -170,8 +170,10 @@ void clodSizes(const Simulation& sim, const std::vector<int>& species, std::vect
   const auto cl = sim.clusters();
   const Particles& p = sim.particles();
   std::map<uint32_t, std::pair<double, double>> acc;  // volume, mass
+  const auto& lost = sim.lost();
   for (size_t i = 0; i < p.size(); ++i) {
     if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
+    if (i < lost.size() && lost[i]) continue;  // thrown out of the bin
     auto& a = acc[cl[i]];
     a.first += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
     a.second += p.mass[i];

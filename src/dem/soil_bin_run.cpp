@@ -31,7 +31,7 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
 /// silently with its default), naming the file and the key.
 void checkKeys(const YAML::Node& sc, const std::string& file) {
   static const std::map<std::string, std::set<std::string>> known = {
-      {"", {"materials", "seed", "bed", "settle", "straw", "bonds", "tool", "run", "timestep", "output", "active_region"}},
+      {"", {"materials", "seed", "bed", "settle", "straw", "bonds", "tool", "run", "timestep", "output", "active_region", "seeding"}},
       {"bonds", {"species", "gap", "normal_stiffness", "shear_stiffness", "critical_normal", "critical_shear", "radius_ratio"}},
       {"bed", {"length", "width", "tilled_depth", "pan_depth", "radius_min", "radius_max", "tilled_porosity", "pan_porosity"}},
       {"settle", {"ke_per_particle", "max_time", "straw_time"}},
@@ -41,7 +41,8 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry"}},
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
       {"output", {"dir", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
-      {"active_region", {"margin", "rest_speed", "update_every"}}};
+      {"active_region", {"margin", "rest_speed", "update_every"}},
+      {"seeding", {"diameter", "density", "clearance", "settle_s"}}};
   if (!sc.IsMap()) throw DemError(file + ": a scenario is a map of sections");
   for (const auto& kv : sc) {
     const std::string k = kv.first.as<std::string>();
@@ -163,6 +164,17 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
   c.vtk_frames = static_cast<int>(num(out, "vtk_frames", c.vtk_frames, file, "output"));
   c.progress_s = num(out, "progress_s", c.progress_s, file, "output");
   c.checkpoint_every_s = num(out, "checkpoint_every_s", c.checkpoint_every_s, file, "output");
+  if (const YAML::Node sd = sc["seeding"]) {
+    SoilBinConfig::Seeding g;
+    g.diameter = num(sd, "diameter", g.diameter, file, "seeding");
+    g.density = num(sd, "density", g.density, file, "seeding");
+    g.clearance = num(sd, "clearance", g.clearance, file, "seeding");
+    g.settle_s = num(sd, "settle_s", g.settle_s, file, "seeding");
+    if (!(g.diameter > 0 && g.diameter < 0.05) || !(g.density > 0) || !(g.clearance >= 0) || !(g.settle_s >= 0)) {
+      throw DemError(file + ": seeding needs 0 < diameter < 0.05 m, density > 0 kg/m^3, clearance >= 0 m, settle_s >= 0 s");
+    }
+    c.seeding = g;
+  }
   return c;
 }
 
@@ -184,6 +196,13 @@ SoilBinRun::SoilBinRun(SoilBinConfig cfg) : cfg_(std::move(cfg)), mat_(loadMater
   pan_ = mat_.index("pan");
   tool_ = mat_.index("tool");
   if (cfg_.has_straw) straw_ = mat_.index("straw");
+  if (cfg_.seeding) {
+    try {
+      seed_ = mat_.index("seed");
+    } catch (const DemError&) {
+      throw DemError(cfg_.file + ": seeding needs a \"seed\" species in " + cfg_.materials);
+    }
+  }
   sim_ = std::make_unique<Simulation>(mat_, cfg_.sim);
   info_ = generateBed(*sim_, cfg_.bed, tilled_, pan_, tool_);
   if (cfg_.urdf_rotor) {
@@ -260,6 +279,9 @@ void SoilBinRun::prepare() {
       if (w.normal.x() > 0.99 && std::abs(w.point.x()) < 1e-12) w.point.x() = -1e3;
     }
   }
+  // Soil or straw thrown more than 1 m from the bin (or 1 m above its surface: it would land
+  // long after the measurement) is lost, as atoms leaving a LIGGGHTS box.
+  sim.setDomain(Vec3(-1.0, -1.0, -0.05), Vec3(cfg_.bed.length + 1.0, cfg_.bed.width + 1.0, mean_surface_ + 1.0));
   t_pass0_ = sim.time();
   rotor_.place(0.0);
   sim.initialise();
@@ -272,6 +294,18 @@ std::pair<double, double> SoilBinRun::workedX() const {
 
 std::pair<double, double> SoilBinRun::stripY() const {
   return {rotor_.y - 0.5 * cfg_.strip_width, rotor_.y + 0.5 * cfg_.strip_width};
+}
+
+SeedPlacement SoilBinRun::makeSeedPlacement() {
+  if (!cfg_.seeding) throw DemError(cfg_.file + ": no seeding section");
+  SeedSpec s;
+  s.species = seed_;
+  s.diameter = cfg_.seeding->diameter;
+  s.density = cfg_.seeding->density;
+  s.clearance = cfg_.seeding->clearance;
+  s.in_flight = cfg_.surface_max_speed;  // as the surface heightmap leaves soil in flight out
+  const double r = 0.5 * s.diameter;
+  return SeedPlacement(*sim_, s, r, cfg_.bed.length - r, r, cfg_.bed.width - r, 0.0);
 }
 
 Heightmap SoilBinRun::surface(double max_speed) const {
@@ -400,6 +434,8 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
       r.worked_breakage_percent ? nlohmann::json(*r.worked_breakage_percent) : nlohmann::json(nullptr);
   j["active_region"] = cfg_.window.enabled;
   j["clods"] = r.clod_d.size();
+  j["lost_particles"] = sim_->lostCount();
+  j["lost_mass_kg"] = sim_->lostMass();
   j["soil_breakage_rate_percent"] = r.clod_d.empty() ? 0.0 : quality::soilBreakageRate(r.clod_d, r.clod_m);
   j["surface_soil_burial_rate_percent_per_box"] = r.burial;
   j["bin_m"] = {cfg_.bed.length, cfg_.bed.width, cfg_.bed.tilled_depth + cfg_.bed.pan_depth};

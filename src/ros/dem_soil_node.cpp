@@ -52,12 +52,17 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
   stop_after_ = p.number("stop_after", 0.0, 0.0, 1e6);
   linger_ = p.number("linger", 2.0, 0.0, 1e3);
   const double wall_rate = p.number("wall_rate", 200.0, 1.0, 1e4);
+  readSeedingParams(nh, pnh);
   dem::SoilBinConfig cfg;
   try {
     cfg = dem::loadSoilBinConfig(scenario);
     dem::requireToolFromOutside(cfg);
   } catch (const dem::DemError& e) {
     throw ParamError(p.fullName("scenario") + ": " + e.what());
+  }
+  if (seed_row_ > 0 && !cfg.seeding) {
+    throw ParamError(p.fullName("seed_row") + " = " + std::to_string(seed_row_) + ": the scenario " + scenario +
+                     " has no seeding section (seed diameter and density) to drop the seeds with");
   }
   // Blade shapes, tip radius and phases from the implement URDF (package:// meshes resolve
   // against mesh_root, by default two folders above the scenario: <package>/config/dem/).
@@ -281,16 +286,20 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
     if (run_->sim().time() + 0.5 * run_->sim().dt() >= land_until_) {
       finishPass();
       phase_ = Phase::kLinger;
+      if (seed_row_ > 0) {
+        startSeeding();
+        phase_ = Phase::kSeeding;
+      }
+    }
+  } else if (phase_ == Phase::kSeeding) {
+    if (seedingTick(t_next)) {
+      finishSeeding();
+      linger_until_ = t_next + linger_;
+      phase_ = Phase::kLinger;
     }
   } else if (phase_ == Phase::kLinger) {
-    // The final profile lines go out a few per tick (subscriber queues are short), and the
-    // clock runs on so that the monitors downstream publish on the final figures.
-    for (int k = 0; k < 4 && !pending_profiles_.empty(); ++k) {
-      pending_profiles_.front().header.stamp = clockTime();
-      profile_pub_.publish(pending_profiles_.front());
-      pending_profiles_.erase(pending_profiles_.begin());
-    }
-    if (pending_profiles_.empty() && t_next >= linger_until_) {
+    // The clock runs on so that the monitors downstream publish on the final figures.
+    if (flushProfiles() && t_next >= linger_until_) {
       phase_ = Phase::kDone;
       ROS_INFO("dem_soil: finished; report in %s", dir_.c_str());
       ros::shutdown();
@@ -310,6 +319,16 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
   waiting_since_ = std::chrono::steady_clock::now();
 }
 
+bool DemSoilNode::flushProfiles() {
+  // The final profile lines go out a few per tick (subscriber queues are short).
+  for (int k = 0; k < 4 && !pending_profiles_.empty(); ++k) {
+    pending_profiles_.front().header.stamp = clockTime();
+    profile_pub_.publish(pending_profiles_.front());
+    pending_profiles_.erase(pending_profiles_.begin());
+  }
+  return pending_profiles_.empty();
+}
+
 void DemSoilNode::finishPass() {
   const dem::SoilBinResults res = run_->measure();
   run_->writeAfter(res, dir_);
@@ -324,7 +343,8 @@ void DemSoilNode::finishPass() {
   straw_pub_.publish(toStrawCounts(run_->strawBefore(), res.straw_after, stamp, bin_frame_));
   const double breakage = res.clod_d.empty() ? 0.0 : quality::soilBreakageRate(res.clod_d, res.clod_m);
   clods_pub_.publish(toClodSizes(res.clod_d, res.clod_m, breakage, stamp, bin_frame_));
-  nlohmann::json j = run_->summary(res);
+  nlohmann::json& j = summary_;
+  j = run_->summary(res);
   j["source"] = "dem_soil_node";
   j["wall_s"] = secondsSince(wall0_);
   j["mean_axis_torque_nm"] = samples_ ? torque_sum_ / samples_ : 0.0;
@@ -393,7 +413,7 @@ bool DemSoilNode::loadNodeCheckpoint() {
 
 void DemSoilNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   using diagnostic_msgs::DiagnosticStatus;
-  const char* names[] = {"pass", "landing", "linger", "done"};
+  const char* names[] = {"pass", "landing", "seeding", "linger", "done"};
   const double waited = secondsSince(waiting_since_);
   if (waited > 1.0) {
     stat.summaryf(DiagnosticStatus::WARN, "waiting %.1f s for %s in tf", waited, rotor_link_.c_str());
@@ -405,6 +425,7 @@ void DemSoilNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("pass_time_s", run_->sim().time() - run_->passStart());
   stat.add("particles", run_->sim().particles().size());
   stat.add("clock_steps", chunks_);
+  if (seed_row_ > 0) stat.add("seeds_in_bin", seeding_ ? seeding_->count() : 0);
   stat.add("simulated_per_wall_s", wall > 0 ? (run_->sim().time() - dem_t0_) / wall : 0.0);
 }
 

@@ -494,6 +494,10 @@ class DemCli(Base):
         self.fails_with(["dem", "run", bond], "bond.yaml", "bonds needs gap >= 0")
         bond2 = self.path("bond2.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nbonds: {{species: 3}}\n")
         self.fails_with(["dem", "run", bond2], "bonds.species must be a list")
+        seeds = self.path("seeds.yaml", f"materials: {SRC}/config/dem/materials_plant.yaml\nseeding: {{diameter: 0}}\n")
+        self.fails_with(["dem", "run", seeds], "seeds.yaml", "seeding needs 0 < diameter")
+        nospecies = self.path("nospecies.yaml", f"materials: {SRC}/config/dem/materials_vrt.yaml\nseeding: {{}}\n")
+        self.fails_with(["dem", "run", nospecies], "nospecies.yaml", 'seeding needs a "seed" species', "materials_vrt.yaml")
         # A tool from the URDF must not also be typed in; a rotor the URDF lacks is named.
         out = os.path.join(self.tmp, "u")
         with open(self.scenario(out)) as f:

@@ -134,6 +134,24 @@ class BadConfig(unittest.TestCase):
         self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
                                         "output_dir": "/tmp/ams_bad_dem_soil"}, ["/use_sim_time"])
 
+    # Seeding the bin needs a planter row that exists and a scenario that can drop seeds.
+    def test_dem_soil_seed_row_on_an_implement_without_rows(self):
+        self.run_case("dem_soil_node", {"scenario": "x.yaml", "seed_row": 1}, ["implement/robot_description", "no row units"])
+
+    def test_dem_soil_seed_row_not_in_the_urdf(self):
+        with open(os.path.join(URDF, "plant.urdf")) as f:
+            plant = f.read()
+        self.run_case("dem_soil_node", {"scenario": "x.yaml", "seed_row": 9,
+                                        "nominal_spacing": {"soybean": 0.08, "corn": 0.1}},
+                      ["dem_soil/seed_row", "9", "seed_9"], implement=plant)
+
+    def test_dem_soil_seed_row_with_a_scenario_that_cannot_seed(self):
+        with open(os.path.join(URDF, "plant.urdf")) as f:
+            plant = f.read()
+        self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
+                                        "seed_row": 1, "nominal_spacing": {"soybean": 0.08, "corn": 0.1}},
+                      ["dem_soil/seed_row", "dem_tiny_node.yaml", "no seeding section"], implement=plant)
+
     def test_dem_soil_bad_clock_step(self):
         self.run_case("dem_soil_node", {"scenario": "x.yaml", "clock_step": 0.0}, ["dem_soil/clock_step", "0"])
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # ctest: sim_vrt_soil_bin.launch end to end on the tiny bin (topics and report against the
 # engine's counts), a pass stopped at a checkpoint and resumed, and the run's bag replayed
-# by replay_field_trial.launch. Each part is checked by check_dem_soil_bag.py.
+# by replay_field_trial.launch. Each part is checked by check_dem_soil_bag.py. Then
+# sim_plant_soil_bin.launch on a tiny PLANT bin: the clearing rotor, then row 1 seeding the
+# band on the same run (check_dem_seeding.py).
 set -eo pipefail
 src="${1:?usage: dem_soil_bin.sh SOURCE_DIR WORK_DIR}"
 work="${2:?}"
@@ -28,4 +30,8 @@ $check restart "$work/full" "$work/cut"
 timeout 120 roslaunch -p "$port" agri_machine_stack replay_field_trial.launch bag:="$work/full.bag" \
   report_dir:="$work/replay" rate:=2 > "$work/replay.log" 2>&1 || { tail -n 30 "$work/replay.log"; exit 1; }
 $check replay "$work/full" "$work/replay"
-echo "dem soil bin: run, restart and replay checked"
+timeout 240 roslaunch -p "$port" agri_machine_stack sim_plant_soil_bin.launch \
+  scenario:="$src/test/data/dem_tiny_plant_node.yaml" working_depth:=0.01 output_dir:="$work/plant" \
+  record:="$work/plant.bag" > "$work/plant.log" 2>&1 || { tail -n 40 "$work/plant.log"; exit 1; }
+/usr/bin/python3 "$src/test/ros/check_dem_seeding.py" "$work/plant.bag" "$work/plant"
+echo "dem soil bin: run, restart, replay and seeding checked"

@@ -1,7 +1,9 @@
 // The moving active region (issue: DEM engine): a window around the tools integrates only
 // the particles in it. Checked: a window covering everything changes nothing (bit for bit),
 // particles outside the window do not move at all, the window wakes particles as the tool
-// reaches them, and a restart with the window continues exactly.
+// reaches them, and a restart with the window continues exactly. The domain (lost particles,
+// the other way of freezing): a particle or clump thrown out of it is parked at its spot at
+// rest and frozen, the mass counted, and it costs no further neighbour rebuilds.
 #include <gtest/gtest.h>
 
 #include "agri_machine_stack/dem/checkpoint.hpp"
@@ -107,4 +109,60 @@ TEST(ActiveRegion, RestartWithTheWindowIsIdentical) {
     EXPECT_EQ(a->particles().x[i], b->particles().x[i]) << i;
     EXPECT_EQ(a->particles().wy[i], b->particles().wy[i]) << i;
   }
+}
+
+namespace {
+std::unique_ptr<Simulation> thrown(int& soil) {
+  MaterialTable m;
+  soil = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
+  m.setInteraction(soil, soil, {0.6, 0.5, 0.1});
+  SimulationOptions o;
+  o.reorder_every = 0;  // a reorder starts a new list, whose build count starts again
+  auto sim = std::make_unique<Simulation>(m, o);
+  sim->particles().add(Vec3(0.0, 0.0, kR), kR, 1280.0, soil);                       // at rest on the floor
+  sim->particles().add(Vec3(0.1, 0.0, 0.05), kR, 1280.0, soil, Vec3(0, 0, 30.0));   // thrown up at 30 m/s
+  sim->addWall({Vec3::Zero(), Vec3::UnitZ(), soil, Vec3::Zero()});
+  return sim;
+}
+}  // namespace
+
+TEST(Domain, AParticleThrownOutIsParkedAtRestAndCostsNoMoreRebuilds) {
+  int soil = -1;
+  auto sim = thrown(soil);
+  sim->setDomain(Vec3(-1, -1, -0.05), Vec3(1, 1, 0.2));
+  sim->initialise();
+  const double m = sim->particles().mass[1];
+  // 30 m/s up from z = 0.05 m: past z = 0.2 m after about 5 ms.
+  sim->run(static_cast<long>(0.01 / sim->dt()));
+  ASSERT_EQ(sim->lostCount(), 1u);
+  EXPECT_DOUBLE_EQ(sim->lostMass(), m);
+  const Particles& p = sim->particles();
+  size_t k = p.id[0] == 1 ? 0 : 1;
+  EXPECT_EQ(p.x[k], -1000.0 - 0.25 * 1);  // its spot by id (1): x = -1000 - 0.25 (id % 1000)
+  EXPECT_EQ(p.y[k], -1000.0);
+  EXPECT_EQ(p.z[k], 1.0);
+  EXPECT_EQ(p.velocity(k).norm(), 0.0);
+  EXPECT_EQ(sim->lost()[k], 1);
+  const long builds = sim->neighbors().builds();
+  sim->run(2000);
+  EXPECT_EQ(sim->neighbors().builds(), builds);  // parked: nothing moves any more
+  EXPECT_EQ(p.z[k], 1.0);                        // no gravity on a lost particle
+  EXPECT_NEAR(p.z[1 - k], kR, 0.01 * kR);       // the other one still rests on the floor
+}
+
+TEST(Domain, AClumpLeavesAsOneAndABadDomainIsRefused) {
+  int soil = -1;
+  auto sim = thrown(soil);
+  const size_t c = sim->addClump({Vec3(0.3, 0, 0.05), Vec3(0.31, 0, 0.05)}, {kR, kR}, 241.0, soil, Vec3(5.0, 0, 0));
+  sim->setDomain(Vec3(-1, -1, -0.05), Vec3(0.32, 1, 10.0));  // the clump's front crosses x = 0.32 m at once
+  sim->initialise();
+  sim->run(200);
+  EXPECT_EQ(sim->lostCount(), 2u);  // both members; the thrown sphere is still inside (z < 10 m)
+  EXPECT_NEAR(sim->lostMass(), sim->clumps()[c].mass, 1e-15);
+  for (uint32_t i : sim->clumps()[c].members) {
+    EXPECT_EQ(sim->lost()[i], 1);
+    EXPECT_LT(sim->particles().x[i], -999.0);
+  }
+  EXPECT_THROW(sim->setDomain(Vec3(0, 0, 0), Vec3(1, 0, 1)), DemError);
+  EXPECT_THROW(sim->setDomain(Vec3(0, 0, 0), Vec3(1, std::nan(""), 1)), DemError);
 }

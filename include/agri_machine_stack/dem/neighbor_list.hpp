@@ -22,7 +22,10 @@ class NeighborList {
   bool needsRebuild(const Particles& p) const;
   /// frozen (optional, per particle): pairs of two frozen particles are left out (the
   /// moving active region), so the list grows with the active particles, not the bin.
-  void build(const Particles& p, const std::vector<uint8_t>* frozen = nullptr);
+  /// parked (optional, per particle): particles left out of the grid's extent (lost ones,
+  /// parked far away); they go to its edge cells, their pairs still exact.
+  void build(const Particles& p, const std::vector<uint8_t>* frozen = nullptr,
+             const std::vector<uint8_t>* parked = nullptr);
   /// The largest displacement since the last build (m).
   double maxDisplacement(const Particles& p) const;
 

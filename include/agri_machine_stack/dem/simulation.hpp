@@ -81,6 +81,27 @@ class Simulation {
   const std::vector<Clump>& clumps() const { return clumps_; }
   std::vector<Clump>& clumps() { return clumps_; }
 
+  /// Adds a free sphere while the run goes on (a seed dropped into the bin): the next step
+  /// rebuilds the neighbour list with it. Returns its index; its id is the count of particles
+  /// before it. Throws DemError for an unknown species, r <= 0 or density <= 0.
+  size_t addParticle(const Vec3& p, double r, double density, int species, const Vec3& v = Vec3::Zero());
+  /// Changes the time step from the next step on (velocity Verlet takes a new step between
+  /// steps). Throws DemError for dt <= 0 or not finite.
+  void setTimeStep(double dt);
+  /// rayleigh_fraction (options) x the Rayleigh time of a sphere of `species` and `radius`.
+  double rayleighStep(int species, double radius) const;
+
+  /// The region particles may be in (LIGGGHTS' non-periodic "f" boundary): a particle (or a
+  /// whole clump) that leaves the box [lo, hi] is lost, checked every step. A lost particle
+  /// is parked at rest far outside (x, y below -1000 m, by its id, so the spots never
+  /// overlap) and frozen for good: it no longer costs neighbour rebuilds by flying on, and no
+  /// measurement over the bin sees it. Throws DemError when lo is not below hi.
+  void setDomain(const Vec3& lo, const Vec3& hi);
+  size_t lostCount() const { return lost_count_; }
+  double lostMass() const { return lost_mass_; }  ///< kg
+  /// Per particle: 1 once lost (empty before any is).
+  const std::vector<uint8_t>& lost() const { return lost_; }
+
   /// Adds a kinematic tool; move it with ToolMesh::setMotion before each step.
   size_t addTool(std::shared_ptr<ToolMesh> tool);
   const std::vector<std::shared_ptr<ToolMesh>>& tools() const { return tools_; }
@@ -160,6 +181,8 @@ class Simulation {
   void wallForce(uint32_t i, size_t w, StepStats& s);
   void bondForce(Bond& b);
   void toolForces(StepStats& s);
+  /// Parks and freezes the particles and clumps outside the domain; true when any was.
+  bool retireLeavers();
   void sizeHistory();
   [[noreturn]] void reportBlowUp(size_t i) const;
 
@@ -197,6 +220,12 @@ class Simulation {
   std::vector<uint8_t> wall_held_;  ///< 1 while wall_shear_ may be non-zero
   std::vector<uint8_t> frozen_;     ///< per particle, moving active region
   std::vector<double> moves_;       ///< per particle: 1 when integrated itself (free, not frozen), else 0
+  bool rebuild_pending_ = false;
+  bool domain_ = false;
+  Vec3 domain_lo_ = Vec3::Zero(), domain_hi_ = Vec3::Zero();
+  std::vector<uint8_t> lost_;
+  size_t lost_count_ = 0;
+  double lost_mass_ = 0.0;     ///< a particle was added since the last neighbour build
   bool moves_dirty_ = true;         ///< clumps, frozen flags or the order changed
   void refreshMoves();
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]

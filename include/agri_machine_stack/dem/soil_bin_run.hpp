@@ -16,6 +16,7 @@
 
 #include "agri_machine_stack/dem/bin_rotor.hpp"
 #include "agri_machine_stack/dem/materials_yaml.hpp"
+#include "agri_machine_stack/dem/seed_placement.hpp"
 #include "agri_machine_stack/dem/soil_bin.hpp"
 
 namespace agri_machine_stack {
@@ -37,6 +38,14 @@ struct SoilBinConfig {
     BondParameters params;
   };
   std::optional<Bonds> bonds;
+  /// Seeds dropped into the bin after the pass (dem_soil_node with seed_row): the materials
+  /// need a "seed" species.
+  struct Seeding {
+    double diameter = 0.0065, density = 1200.0;  ///< m, kg/m^3
+    double clearance = 0.001;  ///< m above whatever lies at the landing point
+    double settle_s = 0.15;    ///< s simulated after the last seed, before they are measured
+  };
+  std::optional<Seeding> seeding;
   YAML::Node tool;
   double depth = 0.15, distance = 0.3, strip_width = 0.25, box_length = 0.1, land_s = 0.1;
   bool open_entry = true;
@@ -109,6 +118,12 @@ class SoilBinRun {
   std::pair<double, double> workedX() const;
   std::pair<double, double> stripY() const;
 
+  /// The seeding of the bin (seeds inside the walls by one seed radius, on the floor z = 0);
+  /// throws DemError when the scenario has no seeding section.
+  SeedPlacement makeSeedPlacement();
+  int seedSpecies() const { return seed_; }
+  int strawSpecies() const { return straw_; }
+
   /// Surface now; soil faster than max_speed (m/s) is in flight and left out.
   Heightmap surface(double max_speed) const;
   /// Straw per measuring box now.
@@ -130,7 +145,7 @@ class SoilBinRun {
   std::unique_ptr<Simulation> sim_;
   BinRotor rotor_;
   BedInfo info_;
-  int tilled_ = -1, pan_ = -1, tool_ = -1, straw_ = -1;
+  int tilled_ = -1, pan_ = -1, tool_ = -1, straw_ = -1, seed_ = -1;
   std::vector<int> tracer_;  ///< by particle id: 0 = the settled tilled layer's top third
   double tilled_top_ = 0.0, tilled_bottom_ = 1e9, mean_surface_ = 0.0, settle_time_ = 0.0, t_pass0_ = 0.0;
   size_t n_straw_ = 0, n_bonds_ = 0;

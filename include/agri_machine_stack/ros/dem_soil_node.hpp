@@ -4,7 +4,9 @@
 // time, so the node owns /clock: it advances the clock one step, waits for the rotor's
 // transform at that time, moves the DEM on by the step, and publishes the surface, profiles,
 // straw, clods, the tool's wrench and power and particle markers. Checkpoints on a period
-// and at shutdown; a restart with resume continues from the last one.
+// and at shutdown; a restart with resume continues from the last one. With seed_row set, the
+// planter's seed_drops of that row then fall into the bin (dem::SeedPlacement) after the
+// pass: where they rest, on straw or not, and their spacing indices join the report.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -14,6 +16,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -21,6 +24,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <string>
 
+#include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/dem/soil_bin_run.hpp"
 #include "agri_machine_stack/dem/tool_pose_follower.hpp"
 
@@ -34,7 +38,7 @@ class DemSoilNode {
   ~DemSoilNode();
 
  private:
-  enum class Phase { kPass, kLanding, kLinger, kDone };
+  enum class Phase { kPass, kLanding, kSeeding, kLinger, kDone };
   void onTick(const ros::WallTimerEvent& e);
   /// The rotor's pose in the bin at the current clock, from tf; false while it is not there.
   bool sampleRotor();
@@ -43,6 +47,15 @@ class DemSoilNode {
   void publishClock();
   void publishLive(const ros::Time& stamp);
   void finishPass();
+  /// Final profile lines, a few per tick; true when none is left.
+  bool flushProfiles();
+  // Seeding (dem_soil_seeding.cpp).
+  void readSeedingParams(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+  void startSeeding();
+  /// Drops the stored seeds whose landing time has come, moves the DEM to t_next; true when
+  /// the seeding is over (the row has passed the bin and the seeds have settled).
+  bool seedingTick(double t_next);
+  void finishSeeding();
   void saveNodeCheckpoint(const std::string& why);
   bool loadNodeCheckpoint();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -83,6 +96,19 @@ class DemSoilNode {
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
   std::optional<std::pair<double, Eigen::Isometry3d>> first_sample_;  ///< (clock s, odom pose)
+  nlohmann::json summary_;  ///< the report (summary.json), the seeding added when it ends
+
+  // Seeding: parameters, the drops stored by the callback, the seeds in the bin.
+  int seed_row_ = 0;
+  std::string seed_crop_;
+  double seed_xr_ = 0.0, seeding_timeout_ = 5.0, seed_rest_speed_ = 0.01;
+  ros::Subscriber seed_sub_;
+  ros::Publisher seeds_pub_;
+  std::vector<SeedDrop> drops_;
+  std::optional<dem::SeedPlacement> seeding_;
+  size_t drops_outside_ = 0, drops_seen_ = 0;
+  bool row_past_bin_ = false;
+  double seeding_start_ = 0.0, last_drop_t_ = 0.0, seeding_dt_ = 0.0;
 };
 
 }  // namespace ros_io
