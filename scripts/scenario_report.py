@@ -1,6 +1,8 @@
-"""A machine scenario's report from an `agri dem run` output folder: the figures the study
-reports, beside the study's values, with the bin, particle count, simulated and wall time and
-the departures listed in the scenario file's header.
+"""A machine scenario's report from an `agri dem run` or dem_soil_node output folder: the
+figures the study reports, beside the study's values, with the bin, particle count, simulated
+and wall time and the departures listed in the scenario file's header. For PLANT through the
+ROS stack (sim_plant_soil_bin.launch) also the seeding of the cleared band: the seeds' rest
+positions in the bin and the seeding monitor's figures from the run's bag (DEM_DIR/pass.bag).
 
 Usage: scenario_report.py MACHINE DEM_DIR [OUT_DIR]     MACHINE: plant | vrt | cult | plow
 Writes OUT_DIR/report.json and OUT_DIR/report.md (OUT_DIR defaults to DEM_DIR).
@@ -109,6 +111,52 @@ def knife_torque(dem_dir, s, depth, radius=0.227, discs=4, knives=4):
     return angles, torque, dem_a, dem_t
 
 
+# Spec 3 field results, soybean at 7.2 km/h (the monitor's figures are set beside them).
+SOY_72 = {"qualified_index": 79.50, "multiple_index": 4.03, "miss_index": 16.48, "cv_qualified_percent": 28.49}
+
+
+def power_from_summary(s, rpm, speed_mps):
+    """Eq (14) from dem_soil_node's means: the soil's axis torque and force on the rotor, reversed."""
+    m, fx = -s["mean_axis_torque_nm"], -s["mean_force_n"][0]
+    return m * rpm / 9550.0 + fx * speed_mps * 3.6 / 3600.0, m, fx
+
+
+def monitor_figures(bag_path, row):
+    """The seeding monitor's last seeding/uniformity on the run: row `row` and all rows, cumulative."""
+    import rosbag
+    last = None
+    with rosbag.Bag(bag_path) as bag:
+        for _, m, _ in bag.read_messages(topics=["/seeding/uniformity"]):
+            last = m
+    if last is None:
+        fail(f"{bag_path} holds no seeding/uniformity")
+    keys = ["count", "qualified_index", "multiple_index", "miss_index", "cv_qualified_percent"]
+    rows = [r for r in last.rows if r.row == row]
+    if not rows:
+        fail(f"the seeding monitor has no row {row}")
+    return ({k: getattr(rows[0].cumulative, k) for k in keys}, {k: getattr(last.cumulative, k) for k in keys},
+            last.ground_speed)
+
+
+def seeding_lines(fig):
+    sd, row_fig, all_fig = fig["seeding"], fig["monitor_row"], fig["monitor_all_rows"]
+    lines = ["", f"## Seeding the cleared band (row {sd['row']}, {sd['crop']}, Xr {1000 * sd['nominal_spacing_m']:.0f} mm)",
+             "", f"The seeding monitor on the same run (cumulative, {fig['monitor_speed_kmh']:.1f} km/h) beside the "
+             "study's soybean field figures at 7.2 km/h; then the seeds dropped into the DEM bin: where the planter "
+             "put them and where they came to rest on what the rotor left.", "",
+             "| figure | monitor, row | monitor, all rows | bin, landing | bin, at rest | study 7.2 km/h |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for k, v in SOY_72.items():
+        lines.append(f"| {k} | {row_fig[k]:.2f} | {all_fig[k]:.2f} | {sd['landing'][k]:.2f} | {sd['rest'][k]:.2f} | {v:.2f} |")
+    lines.append(f"| spacings | {row_fig['count']} | {all_fig['count']} | {sd['landing']['count']} | "
+                 f"{sd['rest']['count']} | 3 x 250 seeds |")
+    lines += ["", f"{sd['seeds_in_bin']} seeds dropped into the bin ({sd['seeds_on_straw']} resting on straw, "
+              f"{sd['seeds_left_bin']} rolled or thrown out of it); mean shift from "
+              f"landing to rest {1000 * sd['mean_shift_m']:.1f} mm, lateral sd {1000 * sd['lateral_sd_m']:.1f} mm; "
+              f"{sd['simulated_s']:.2f} s simulated after the pass (DEM step {sd['dem_step_s']:.2e} s)."]
+    return lines
+
+
 def main():
     if len(sys.argv) not in (3, 4) or sys.argv[1] not in STUDY:
         raise SystemExit(__doc__)
@@ -143,14 +191,24 @@ def main():
                "dem_mean_drive_torque_nm": sum(dem_t) / len(dem_t),
                "analytic_mean_drive_torque_nm": sum(torque) / len(torque)}
     elif machine == "plant":
-        y3, m, fx = equivalent_power_kw(dem, s["rotor_rpm"], s["forward_speed_mps"])
+        if os.path.exists(os.path.join(dem, "tool.csv")):
+            y3, m, fx = equivalent_power_kw(dem, s["rotor_rpm"], s["forward_speed_mps"])
+        else:
+            y3, m, fx = power_from_summary(s, s["rotor_rpm"], s["forward_speed_mps"])
         fig.update({"equivalent_power_kw": y3, "mean_drive_torque_nm": m, "mean_draught_n": fx,
                     "dem_power_kw": s["mean_power_w"] / 1000.0})
+        bag = os.path.join(dem, "pass.bag")
+        if "seeding" in s and os.path.exists(bag):
+            row_fig, all_fig, v = monitor_figures(bag, s["seeding"]["row"])
+            extra = {"seeding": s["seeding"], "monitor_row": row_fig, "monitor_all_rows": all_fig,
+                     "monitor_speed_kmh": 3.6 * v}
     else:
         fig["flatness_mm"] = s["flatness_mm"]
     for k, v in fig.items():
         if v is None or not math.isfinite(v):
             fail(f"{k} is not a finite number ({v})")
+    if machine == "plant" and "seeding" in s and os.path.exists(os.path.join(dem, "pass.bag")):
+        fig.update(extra)
     rep = {"machine": machine, "scenario": s["scenario"], "bin_m": s["bin_m"], "n_particles": s["n_particles"],
            "n_straw": s["n_straw"], "simulated_s": s["simulated_s"], "wall_s": s["wall_s"],
            "forward_speed_mps": s["forward_speed_mps"], "rotor_rpm": s["rotor_rpm"], "tool": s["tool"],
@@ -173,9 +231,14 @@ def main():
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "
                      f"{fig['analytic_mean_drive_torque_nm']:.1f} N m | |")
-        lines += ["", "![knife force](knife_force.png)"]
     if machine == "plant":
         lines.append(f"| DEM power -(F.v + T.w), kW | {fig['dem_power_kw']:.3f} | |")
+    if s.get("lost_particles"):
+        lines.append(f"| particles thrown out of the bin (lost) | {s['lost_particles']} ({s['lost_mass_kg']:.2f} kg) | |")
+    if machine == "cult":
+        lines += ["", "![knife force](knife_force.png)"]
+    if "seeding" in fig:
+        lines += seeding_lines(fig)
     lines += ["", rep["departures"], ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))

@@ -4,7 +4,8 @@
 # planter's row 1 (seed_1, 1.2 m behind the rotor in the URDF) seeding the cleared band.
 # Keys as in vrt_soil_bin.yaml, whose comments give units and defaults; seeding:
 #   diameter (m, default 0.0065), density (kg/m^3, default 1200), clearance (m above what lies
-#   at the landing point, default 0.001), settle_s (s after the last seed, default 0.15).
+#   at the landing point, default 0.001), settle_s (s after the last seed, default 0.15),
+#   in_flight (m/s, default 1: faster soil is in flight, not what a seed lands on).
 # Departures from the study: those of plant_clearing_bin.yaml; seeds are spheres of 6.5 mm
 # (CHOSEN: a soybean's mean size) dropped onto the cleared surface at rest (the opener's
 # furrow and the covering are not modelled).
@@ -19,6 +20,6 @@ tool:
   y: 0.25                       # m: rotor axis across the bin
 run: {distance: 1.12, land_s: 0.1, open_entry: 1, strip_width: 0.29, box_length: 0.1}
 timestep: {dt: 2.0e-5, max_speed: 100.0, reorder_every: 1000}
-seeding: {diameter: 0.0065, density: 1200, clearance: 0.001, settle_s: 0.15}
+seeding: {diameter: 0.0065, density: 1200, clearance: 0.001, settle_s: 0.15, in_flight: 1.0}
 output: {dir: results/plant_soil_bin, heightmap_cell: 0.01, surface_max_speed: 0.1, vtk_frames: 0, progress_s: 5.0,
          checkpoint_every_s: 0.05}

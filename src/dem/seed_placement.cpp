@@ -85,6 +85,7 @@ SeedPlacementResults SeedPlacement::results(double xr, int straw_species) const 
     const size_t i = index_of_id.at(s.id);
     s.rest = p.position(i);
     s.speed = p.velocity(i).norm();
+    s.in_bin = inside(s.rest.x(), s.rest.y());
     if (straw_species >= 0) {
       for (size_t j = 0; j < p.size() && !s.on_straw; ++j) {
         if (p.species[j] != straw_species) continue;
@@ -93,20 +94,26 @@ SeedPlacementResults SeedPlacement::results(double xr, int straw_species) const 
       }
     }
     out.on_straw += s.on_straw ? 1 : 0;
+    landing_x.push_back(s.landing.x());
+    out.seeds.push_back(s);
+    if (!s.in_bin) {
+      ++out.left_bin;
+      continue;
+    }
     shift += std::hypot(s.rest.x() - s.landing.x(), s.rest.y() - s.landing.y());
     ymean += s.rest.y();
-    landing_x.push_back(s.landing.x());
     rest_x.push_back(s.rest.x());
-    out.seeds.push_back(s);
   }
-  const size_t n = out.seeds.size();
+  const size_t n = rest_x.size();
   if (n > 0) {
     out.mean_shift = shift / n;
     ymean /= n;
   }
   if (n > 1) {
     double ss = 0.0;
-    for (const auto& s : out.seeds) ss += (s.rest.y() - ymean) * (s.rest.y() - ymean);
+    for (const auto& s : out.seeds) {
+      if (s.in_bin) ss += (s.rest.y() - ymean) * (s.rest.y() - ymean);
+    }
     out.lateral_sd = std::sqrt(ss / (n - 1));
   }
   out.landing = alongRow(landing_x, xr);

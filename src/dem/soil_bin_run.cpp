@@ -42,7 +42,7 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
       {"output", {"dir", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
       {"active_region", {"margin", "rest_speed", "update_every"}},
-      {"seeding", {"diameter", "density", "clearance", "settle_s"}}};
+      {"seeding", {"diameter", "density", "clearance", "settle_s", "in_flight"}}};
   if (!sc.IsMap()) throw DemError(file + ": a scenario is a map of sections");
   for (const auto& kv : sc) {
     const std::string k = kv.first.as<std::string>();
@@ -170,8 +170,11 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
     g.density = num(sd, "density", g.density, file, "seeding");
     g.clearance = num(sd, "clearance", g.clearance, file, "seeding");
     g.settle_s = num(sd, "settle_s", g.settle_s, file, "seeding");
-    if (!(g.diameter > 0 && g.diameter < 0.05) || !(g.density > 0) || !(g.clearance >= 0) || !(g.settle_s >= 0)) {
-      throw DemError(file + ": seeding needs 0 < diameter < 0.05 m, density > 0 kg/m^3, clearance >= 0 m, settle_s >= 0 s");
+    g.in_flight = num(sd, "in_flight", g.in_flight, file, "seeding");
+    if (!(g.diameter > 0 && g.diameter < 0.05) || !(g.density > 0) || !(g.clearance >= 0) || !(g.settle_s >= 0) ||
+        !(g.in_flight > 0)) {
+      throw DemError(file + ": seeding needs 0 < diameter < 0.05 m, density > 0 kg/m^3, clearance >= 0 m, settle_s >= 0 s, "
+                     "in_flight > 0 m/s");
     }
     c.seeding = g;
   }
@@ -303,7 +306,7 @@ SeedPlacement SoilBinRun::makeSeedPlacement() {
   s.diameter = cfg_.seeding->diameter;
   s.density = cfg_.seeding->density;
   s.clearance = cfg_.seeding->clearance;
-  s.in_flight = cfg_.surface_max_speed;  // as the surface heightmap leaves soil in flight out
+  s.in_flight = cfg_.seeding->in_flight;
   const double r = 0.5 * s.diameter;
   return SeedPlacement(*sim_, s, r, cfg_.bed.length - r, r, cfg_.bed.width - r, 0.0);
 }

@@ -218,6 +218,7 @@ void DemSoilNode::stepDemTo(double ros_t) {
   power_pub_.publish(tp);
   torque_sum_ += torque / n;
   power_sum_ += power / n;
+  force_sum_ += force / n;
   omega_sum_ += follower_.angular().norm();
   ++samples_;
   if (rotor.mesh->pose().translation().x() >= 0.0) {  // the speed over the bin, not the run-up
@@ -349,6 +350,8 @@ void DemSoilNode::finishPass() {
   j["wall_s"] = secondsSince(wall0_);
   j["mean_axis_torque_nm"] = samples_ ? torque_sum_ / samples_ : 0.0;
   j["mean_power_w"] = samples_ ? power_sum_ / samples_ : 0.0;
+  const dem::Vec3 f = samples_ ? dem::Vec3(force_sum_ / samples_) : dem::Vec3::Zero();
+  j["mean_force_n"] = {f.x(), f.y(), f.z()};  // the soil's force on the rotor, bin frame
   j["forward_speed_mps"] = speed_samples_ ? speed_sum_ / speed_samples_ : 0.0;
   j["rotor_rpm"] = samples_ ? omega_sum_ / samples_ * 30.0 / M_PI : 0.0;
   j["clock_step_s"] = step_ns_ * 1e-9;
@@ -372,7 +375,7 @@ void DemSoilNode::saveNodeCheckpoint(const std::string& why) {
   j["rotor_linear_mps"] = {follower_.linear().x(), follower_.linear().y(), follower_.linear().z()};
   j["rotor_angular_radps"] = {follower_.angular().x(), follower_.angular().y(), follower_.angular().z()};
   j["sums"] = {torque_sum_, power_sum_, speed_sum_, omega_sum_, static_cast<double>(samples_),
-               static_cast<double>(speed_samples_)};
+               static_cast<double>(speed_samples_), force_sum_.x(), force_sum_.y(), force_sum_.z()};
   std::ofstream(dir_ + "/node_state.json") << j.dump(2) << "\n";
   ROS_INFO("dem_soil: checkpoint (%s) at DEM t = %.4f s in %s/node.ckpt", why.c_str(), run_->sim().time(), dir_.c_str());
 }
@@ -394,6 +397,7 @@ bool DemSoilNode::loadNodeCheckpoint() {
     omega_sum_ = s.at(3).get<double>();
     samples_ = static_cast<long>(s.at(4).get<double>());
     speed_samples_ = static_cast<long>(s.at(5).get<double>());
+    if (s.size() >= 9) force_sum_ = dem::Vec3(s.at(6).get<double>(), s.at(7).get<double>(), s.at(8).get<double>());
     land_until_ = j.at("land_until_s").get<double>();
     if (j.at("phase").get<std::string>() == "landing") phase_ = Phase::kLanding;
   } catch (const nlohmann::json::exception& e) {

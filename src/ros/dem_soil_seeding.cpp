@@ -89,13 +89,13 @@ bool DemSoilNode::seedingTick(double t_next) {
 void DemSoilNode::finishSeeding() {
   const dem::SeedPlacementResults r = seeding_->results(seed_xr_, run_->strawSpecies());
   std::ofstream f(dir_ + "/seeds.csv");
-  f << "seed,sensor_time_s,landing_x_m,landing_y_m,landing_z_m,rest_x_m,rest_y_m,rest_z_m,speed_mps,on_straw\n";
+  f << "seed,sensor_time_s,landing_x_m,landing_y_m,landing_z_m,rest_x_m,rest_y_m,rest_z_m,speed_mps,on_straw,in_bin\n";
   f.precision(9);
   const ros::Time stamp(clockTime());
   for (size_t k = 0; k < r.seeds.size(); ++k) {
     const auto& s = r.seeds[k];
     f << k << "," << s.sensor_time << "," << s.landing.x() << "," << s.landing.y() << "," << s.landing.z() << ","
-      << s.rest.x() << "," << s.rest.y() << "," << s.rest.z() << "," << s.speed << "," << (s.on_straw ? 1 : 0) << "\n";
+      << s.rest.x() << "," << s.rest.y() << "," << s.rest.z() << "," << s.speed << "," << (s.on_straw ? 1 : 0) << "," << (s.in_bin ? 1 : 0) << "\n";
     SeedDrop m;
     m.header.stamp = stamp;
     m.header.frame_id = bin_frame_;
@@ -114,6 +114,7 @@ void DemSoilNode::finishSeeding() {
                          {"seeds_in_bin", n},
                          {"drops_outside_bin", drops_outside_},
                          {"seeds_on_straw", r.on_straw},
+                         {"seeds_left_bin", r.left_bin},
                          {"seeds_on_straw_percent", n ? 100.0 * r.on_straw / n : 0.0},
                          {"mean_shift_m", r.mean_shift},
                          {"lateral_sd_m", r.lateral_sd},

@@ -2,14 +2,16 @@
 """Checks a sim_plant_soil_bin.launch run on a tiny bin: the planter's row seeded the cleared
 band on the same run.
 
-  check_dem_seeding.py BAG OUT_DIR
+  check_dem_seeding.py BAG OUT_DIR [REPORT_JSON]
 
 The seeds in the bin must be exactly the row's seed_drops whose landing point (odom, moved
 into the bin by the recorded odom -> soil_bin transform) lies in the bin, at those points;
 they must have come to rest inside the bin; the spacing indices of summary.json "seeding"
 are recomputed here from seeds.csv (GB/T 6973: multiple x <= 0.5 Xr, qualified
 0.5 Xr < x <= 1.5 Xr, miss x > 1.5 Xr); soil/seeds must carry the rest positions; and the
-seeding monitor must have reported on the same run with finite figures."""
+seeding monitor must have reported on the same run with finite figures. With REPORT_JSON
+(scripts/scenario_report.py plant on OUT_DIR), the report must carry the monitor's last
+figures, the seeding section and eq (14) worked by hand from the node's mean torque and force."""
 import csv
 import json
 import math
@@ -42,7 +44,7 @@ def indices(xs, xr):
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     bag_path, out = sys.argv[1], sys.argv[2]
     with open(os.path.join(out, "summary.json")) as f:
@@ -86,12 +88,15 @@ def main():
         if abs(q[0] - sdd["landing_x_m"]) > 1e-6 or abs(q[1] - sdd["landing_y_m"]) > 1e-6:
             fail(f"seed at ({sdd['landing_x_m']}, {sdd['landing_y_m']}) was dropped at ({q[0]}, {q[1]})")
     for sdd in seeds:
-        if not (0 <= sdd["rest_x_m"] <= length and 0 <= sdd["rest_y_m"] <= width and sdd["rest_z_m"] > 0):
-            fail(f"a seed rests outside the bin: {sdd}")
+        inside_bin = r <= sdd["rest_x_m"] <= length - r and r <= sdd["rest_y_m"] <= width - r and sdd["rest_z_m"] > 0
+        if inside_bin != (sdd["in_bin"] == 1):
+            fail(f"seeds.csv in_bin does not say where the seed rests: {sdd}")
         if sdd["speed_mps"] > 0.05:
             fail(f"a seed is still moving at {sdd['speed_mps']} m/s when measured")
+    if sd["seeds_left_bin"] != sum(1 for x in seeds if x["in_bin"] == 0):
+        fail("seeds_left_bin is not the count of seeds.csv's in_bin = 0")
     for key, col in (("rest", "rest_x_m"), ("landing", "landing_x_m")):
-        want = indices([x[col] for x in seeds], xr)
+        want = indices([x[col] for x in seeds if key == "landing" or x["in_bin"] == 1], xr)
         for k, v in want.items():
             if abs(sd[key][k] - v) > 1e-9:
                 fail(f"seeding.{key}.{k} = {sd[key][k]}, recomputed {v}")
@@ -111,6 +116,21 @@ def main():
         fail(f"the seeding monitor has no spacings of row {row}")
     if not 0.0 <= rows[0].cumulative.qualified_index <= 100.0 or not math.isfinite(last.ground_speed):
         fail("the seeding monitor's figures are out of range")
+    if len(sys.argv) == 4:
+        with open(sys.argv[3]) as f:
+            fig = json.load(f)["figures"]
+        for k in ("qualified_index", "multiple_index", "miss_index", "cv_qualified_percent", "count"):
+            if abs(fig["monitor_row"][k] - getattr(rows[0].cumulative, k)) > 1e-9:
+                fail(f"report monitor_row.{k} is not the monitor's last figure")
+            if abs(fig["monitor_all_rows"][k] - getattr(last.cumulative, k)) > 1e-9:
+                fail(f"report monitor_all_rows.{k} is not the monitor's last figure")
+        if fig["seeding"] != sd:
+            fail("the report's seeding section is not summary.json's")
+        # eq (14): M n / 9550 + F v / 3600, M and F the driving torque and draught (the soil's, reversed).
+        m, fx = -s["mean_axis_torque_nm"], -s["mean_force_n"][0]
+        want = m * s["rotor_rpm"] / 9550.0 + fx * s["forward_speed_mps"] * 3.6 / 3600.0
+        if abs(fig["equivalent_power_kw"] - want) > 1e-9:
+            fail(f"report equivalent_power_kw {fig['equivalent_power_kw']}, by hand {want}")
     print(f"check_dem_seeding: {n} seeds in the bin = the drops landing there; indices, soil/seeds and the monitor agree")
 
 

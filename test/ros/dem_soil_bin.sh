@@ -33,5 +33,7 @@ $check replay "$work/full" "$work/replay"
 timeout 240 roslaunch -p "$port" agri_machine_stack sim_plant_soil_bin.launch \
   scenario:="$src/test/data/dem_tiny_plant_node.yaml" working_depth:=0.01 output_dir:="$work/plant" \
   record:="$work/plant.bag" > "$work/plant.log" 2>&1 || { tail -n 40 "$work/plant.log"; exit 1; }
-/usr/bin/python3 "$src/test/ros/check_dem_seeding.py" "$work/plant.bag" "$work/plant"
+cp "$work/plant.bag" "$work/plant/pass.bag"
+/usr/bin/python3 "$src/scripts/scenario_report.py" plant "$work/plant"
+/usr/bin/python3 "$src/test/ros/check_dem_seeding.py" "$work/plant.bag" "$work/plant" "$work/plant/report.json"
 echo "dem soil bin: run, restart, replay and seeding checked"

@@ -96,6 +96,22 @@ TEST(SeedPlacement, SeedsOnAFlatFloorRestWhereTheyLandWithTheHandCountedIndices)
   EXPECT_LT(r.mean_shift, 1e-5);
   EXPECT_NEAR(r.lateral_sd, 0.0, 1e-6);
   EXPECT_EQ(r.on_straw, 0u);
+  EXPECT_EQ(r.left_bin, 0u);
+}
+
+TEST(SeedPlacement, ASeedThatRollsOutOfTheBinIsCountedAndLeftOutOfTheIndices) {
+  Bin b = makeBin(false);
+  SeedPlacement sp(*b.sim, spec(b.seed), 0.0, 0.45, -0.1, 0.1, 0.0);
+  for (double x : {0.0, 0.08, 0.16, 0.24}) sp.drop(x, 0.0, x);
+  b.sim->particles().setVelocity(b.sim->particles().size() - 4, Vec3(-1.0, 0, 0));  // the first one rolls out
+  settle(*b.sim, 0.3);
+  const SeedPlacementResults r = sp.results(0.08, -1);
+  EXPECT_FALSE(r.seeds[0].in_bin);
+  EXPECT_LT(r.seeds[0].rest.x(), 0.0);
+  EXPECT_EQ(r.left_bin, 1u);
+  EXPECT_EQ(r.rest.count, 2u);  // 0.08, 0.16, 0.24 m: two qualified spacings
+  EXPECT_NEAR(r.rest.qualified_index, 100.0, 1e-9);
+  EXPECT_EQ(r.landing.count, 3u);  // where the planter put them: all four
 }
 
 TEST(SeedPlacement, ASeedAddedMidRunMeetsTheParticlesAlreadyThere) {

@@ -19,7 +19,7 @@ struct SeedSpec {
   double diameter = 0.0065; ///< m
   double density = 1200.0;  ///< kg/m^3
   double clearance = 0.001; ///< m: gap between the seed and the highest particle below it at the drop
-  double in_flight = 0.1;   ///< m/s: particles faster than this are in flight, not under the seed
+  double in_flight = 1.0;   ///< m/s: particles faster than this are in flight, not under the seed
 };
 
 struct SeedRest {
@@ -29,15 +29,17 @@ struct SeedRest {
   Vec3 rest = Vec3::Zero();  ///< where it is now
   double speed = 0.0;        ///< m/s now
   bool on_straw = false;     ///< touching a straw particle
+  bool in_bin = true;        ///< resting inside the seeding area (else rolled or thrown out)
 };
 
 struct SeedPlacementResults {
   std::vector<SeedRest> seeds;          ///< in drop order
   quality::SpacingIndices landing;      ///< along-row spacings of the landing points (x sorted)
-  quality::SpacingIndices rest;         ///< along-row spacings of the rest positions (x sorted)
+  quality::SpacingIndices rest;         ///< along-row spacings of the rest positions in the bin (x sorted)
+  size_t left_bin = 0;                  ///< seeds no longer in the seeding area (out of the open end)
   size_t on_straw = 0;                  ///< seeds resting on straw
-  double mean_shift = 0.0;              ///< m: mean horizontal distance from landing to rest
-  double lateral_sd = 0.0;              ///< m: sd (n - 1) of the rest positions across the row
+  double mean_shift = 0.0;              ///< m: mean horizontal distance from landing to rest (in the bin)
+  double lateral_sd = 0.0;              ///< m: sd (n - 1) of the rest positions across the row (in the bin)
 };
 
 class SeedPlacement {

@@ -44,6 +44,7 @@ struct SoilBinConfig {
     double diameter = 0.0065, density = 1200.0;  ///< m, kg/m^3
     double clearance = 0.001;  ///< m above whatever lies at the landing point
     double settle_s = 0.15;    ///< s simulated after the last seed, before they are measured
+    double in_flight = 1.0;    ///< m/s: faster soil is in flight, not what a seed lands on
   };
   std::optional<Seeding> seeding;
   YAML::Node tool;

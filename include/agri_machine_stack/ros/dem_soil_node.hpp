@@ -92,6 +92,7 @@ class DemSoilNode {
   std::chrono::steady_clock::time_point last_clock_sent_;
   long chunks_ = 0, samples_ = 0, speed_samples_ = 0;
   double torque_sum_ = 0.0, power_sum_ = 0.0, speed_sum_ = 0.0, omega_sum_ = 0.0;
+  dem::Vec3 force_sum_ = dem::Vec3::Zero();
   std::string resumed_from_;
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
