@@ -65,7 +65,9 @@ def knife_torque(dem_dir, s, depth, radius=0.227, discs=4, knives=4):
     """The analytic rotor torque over one revolution (spec 1.4 eqs 5-9 per knife, `agri knife`
     at the run's speeds and depth): R times the sum of Fs over the knives in the soil, knives
     90 deg apart on each disc and the discs in phase. Returns (angles, torque N m, DEM angles,
-    DEM torque N m) and writes knife_force.png."""
+    DEM torque N m, knife stats) and writes knife_force.png; with tool_parts.csv also each
+    knife's cutting force (its driving torque / R) beside one knife's Fs, and their peak and
+    mean over the revolution in the stats."""
     import subprocess
     out = os.path.join(dem_dir, "knife.json")
     r = subprocess.run([AGRI, "knife", "--rpm", str(s["rotor_rpm"]), "--speed", str(s["forward_speed_mps"]),
@@ -85,6 +87,7 @@ def knife_torque(dem_dir, s, depth, radius=0.227, discs=4, knives=4):
         return stroke[k]["fs"] * (1 - u) + stroke[k + 1]["fs"] * u
 
     angles = [float(a) for a in range(0, 360, 2)]
+    per_knife = [fs(a) for a in angles]
     torque = [radius * discs * sum(fs(a + 360.0 / knives * k) for k in range(knives)) for a in angles]
     with open(os.path.join(dem_dir, "tool.csv")) as f:
         rows = list(csv.DictReader(f))
@@ -93,22 +96,49 @@ def knife_torque(dem_dir, s, depth, radius=0.227, discs=4, knives=4):
     rev = [r for r in rows if float(r["t_s"]) > t_end - period]
     dem_a = [(float(r["t_s"]) - (t_end - period)) / period * 360.0 for r in rev]
     dem_t = [-float(r["axis_torque_nm"]) for r in rev]
+    # Each knife's cutting force from the DEM: its driving torque about the axis over R (the
+    # tangential force the soil opposes to it), over the same last revolution.
+    knife_f = {}
+    parts_csv = os.path.join(dem_dir, "tool_parts.csv")
+    if os.path.exists(parts_csv):
+        with open(parts_csv) as f:
+            for r in csv.DictReader(f):
+                t = float(r["t_s"])
+                if t > t_end - period and t <= t_end:
+                    knife_f.setdefault((int(r["part"]), r["link"]), []).append((t, -float(r["axis_torque_nm"]) / radius))
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(8, 4))
+        fig, axes = plt.subplots(2 if knife_f else 1, 1, figsize=(8, 7 if knife_f else 4), squeeze=False)
+        ax = axes[0][0]
         ax.plot(dem_a, dem_t, label="DEM: driving torque over the pass's last revolution")
         ax.plot(angles, torque, label="eqs (5)-(9): R x sum of Fs over the knives in the soil")
         ax.set_xlabel("rotor angle over one revolution (deg)")
         ax.set_ylabel("torque (N m)")
         ax.legend()
+        if knife_f:
+            ax = axes[1][0]
+            for (_, name), series in sorted(knife_f.items())[:knives]:  # four of the knives, by part
+                ax.plot([(t - (t_end - period)) / period * 360.0 for t, _ in series], [v for _, v in series],
+                        lw=0.8, label=f"DEM: {name}")
+            ax.plot(angles, per_knife, "k", lw=2, label="eqs (5)-(9): Fs of one knife (its phase not matched)")
+            ax.set_xlabel("rotor angle over one revolution (deg)")
+            ax.set_ylabel("knife cutting force (N)")
+            ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(dem_dir, "knife_force.png"), dpi=110)
         plt.close(fig)
     except ImportError:
         pass
-    return angles, torque, dem_a, dem_t
+    stats = {}
+    if knife_f:
+        stats = {"dem_peak_n": max(v for series in knife_f.values() for _, v in series),
+                 "dem_mean_n": sum(v for series in knife_f.values() for _, v in series)
+                 / sum(len(series) for series in knife_f.values()),
+                 "analytic_peak_n": max(per_knife), "analytic_mean_n": sum(per_knife) / len(per_knife),
+                 "knives": len(knife_f)}
+    return angles, torque, dem_a, dem_t, stats
 
 
 # Spec 3 field results, soybean at 7.2 km/h (the monitor's figures are set beside them).
@@ -185,11 +215,13 @@ def main():
         import yaml
         with open(s["scenario"]) as f:
             depth = float(yaml.safe_load(f)["tool"]["depth"])
-        _, torque, _, dem_t = knife_torque(dem, s, depth)
+        _, torque, _, dem_t, knife = knife_torque(dem, s, depth)
         fig = {"soil_breakage_rate_percent": s["worked_soil_breakage_rate_percent"],
                "bonds_broken_percent": 100.0 * s["bonds_broken"] / max(1, s["bonds"]),
                "dem_mean_drive_torque_nm": sum(dem_t) / len(dem_t),
                "analytic_mean_drive_torque_nm": sum(torque) / len(torque)}
+        for k, v in knife.items():
+            fig["knife_" + k] = v
     elif machine == "plant":
         if os.path.exists(os.path.join(dem, "tool.csv")):
             y3, m, fx = equivalent_power_kw(dem, s["rotor_rpm"], s["forward_speed_mps"])
@@ -231,6 +263,11 @@ def main():
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "
                      f"{fig['analytic_mean_drive_torque_nm']:.1f} N m | |")
+        if "knife_dem_peak_n" in fig:
+            lines.append(f"| one knife's cutting force over the revolution, peak: DEM (any of the {fig['knife_knives']} "
+                         f"knives) / eqs (5)-(9) | {fig['knife_dem_peak_n']:.1f} / {fig['knife_analytic_peak_n']:.1f} N | |")
+            lines.append(f"| one knife's cutting force, mean over the revolution: DEM / eqs (5)-(9) | "
+                         f"{fig['knife_dem_mean_n']:.1f} / {fig['knife_analytic_mean_n']:.1f} N | |")
     if machine == "plant":
         lines.append(f"| DEM power -(F.v + T.w), kW | {fig['dem_power_kw']:.3f} | |")
     if s.get("lost_particles"):

@@ -6,9 +6,15 @@
 #   diameter (m, default 0.0065), density (kg/m^3, default 1200), clearance (m above what lies
 #   at the landing point, default 0.001), settle_s (s after the last seed, default 0.15),
 #   in_flight (m/s, default 1: faster soil is in flight, not what a seed lands on).
-# Departures from the study: those of plant_clearing_bin.yaml; seeds are spheres of 6.5 mm
-# (CHOSEN: a soybean's mean size) dropped onto the cleared surface at rest (the opener's
-# furrow and the covering are not modelled).
+# Departures from the study (to run in about 6 min on 2 cores): bin 1.1 x 0.5 x 0.05 m instead
+# of 5 x 2.5 x 0.15 m; soil 40 mm over a 10 mm pan; straw the VRT study's 749.62 g/m^2 of 10 cm
+# pieces (CHOSEN: the PLANT study prints no straw load); teeth 20 mm into the soil (CHOSEN: the
+# study gives no tooth depth); the spreading plates are not modelled (the URDF has teeth only);
+# a fixed time step of 20 us during the pass (the teeth move at 24 m/s); soil thrown more than
+# 1 m from the bin is lost; seeds are spheres of 6.5 mm (CHOSEN: a soybean's mean size, typical
+# soybean DEM contact parameters) dropped onto the cleared surface from rest (the opener's
+# furrow and the covering are not modelled), the planter at the clearing optimum's 9.9 km/h
+# rather than the 7.2 km/h of the seeding field test.
 materials: materials_plant.yaml
 seed: 1
 bed: {length: 1.1, width: 0.5, tilled_depth: 0.04, pan_depth: 0.01, radius_min: 0.0045, radius_max: 0.0055,

@@ -54,6 +54,9 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
   const double t_end = t_pass_end + cfg.land_s;
   std::ofstream tcsv(dir + "/tool.csv", o.resume.empty() ? std::ios::trunc : std::ios::app);
   if (o.resume.empty()) tcsv << "t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n";
+  // The same per blade (the URDF's blade links), the soil's force and axis torque on each.
+  std::ofstream pcsv(dir + "/tool_parts.csv", o.resume.empty() ? std::ios::trunc : std::ios::app);
+  if (o.resume.empty()) pcsv << "t_s,part,link,force_x_n,force_y_n,force_z_n,axis_torque_nm\n";
   const long steps_total = static_cast<long>((t_end - sim.time()) / sim.dt());
   const long frame_every = cfg.vtk_frames > 0 ? std::max(1L, steps_total / cfg.vtk_frames) : 0;
   const long sample_every = std::max(1L, static_cast<long>(0.002 / sim.dt()));
@@ -88,6 +91,12 @@ nlohmann::json runDem(const RunOptions& o, bool print) {
       tq = rotor.mesh->axisTorque();
       pw = rotor.mesh->power();
       tcsv << sim.time() - t_pass0 << "," << f.x() << "," << f.y() << "," << f.z() << "," << tq << "," << pw << "\n";
+      const dem::ToolMesh& m = *rotor.mesh;
+      for (size_t k = 0; k < m.partCount(); ++k) {
+        const dem::Vec3& g = m.part_force[k];
+        pcsv << sim.time() - t_pass0 << "," << k << "," << m.partName(k) << "," << g.x() << "," << g.y() << "," << g.z()
+             << "," << m.partAxisTorque(k) << "\n";
+      }
       torque_sum += tq;
       power_sum += pw;
       ++samples;

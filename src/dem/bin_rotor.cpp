@@ -25,7 +25,7 @@ double num(const YAML::Node& n, const char* key, double def, const std::string& 
 
 }  // namespace
 
-void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species);
+void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species, std::vector<std::string> names = {});
 
 void BinRotor::place(double t) const {
   const Vec3 a_world = orientation * axis;
@@ -136,6 +136,7 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
       const Eigen::AngleAxisd turn(2 * M_PI * k / n, Vec3::UnitZ());
       for (Triangle t : boxMesh(Vec3(bw, th, h))) {
         for (Vec3* v : {&t.a, &t.b, &t.c}) *v = turn * (*v + Vec3(r.radius - 0.5 * bw, 0, 0.5 * h));
+        t.part = k;
         tris.push_back(t);
       }
     }
@@ -160,16 +161,17 @@ BinRotor makeBinRotorFromUrdf(const std::string& xml, const std::string& source,
   mo.fixed_children = true;
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) throw DemError(source + ": urdfdom could not parse the URDF");
-  const std::vector<Triangle> tris = urdfCollisionMesh(*model, link, mo, source);
+  std::vector<std::string> names;
+  const std::vector<Triangle> tris = urdfCollisionMesh(*model, link, mo, source, &names);
   r.axis = rg->axis;
   r.orientation = rg->implement_to_rotor.linear();
   r.radius = rg->radius;
   r.source = source + " " + link + " (" + std::to_string(rg->blades.size()) + " blades)";
-  finishRotor(r, tris, species);
+  finishRotor(r, tris, species, names);
   return r;
 }
 
-void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species) {
+void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species, std::vector<std::string> names) {
   // The blades' lowest point below the rotor frame origin (on the axis): for a vertical axis
   // the mesh's lowest point, which turning keeps; otherwise the tip circle's, -radius.
   const bool vertical = std::abs((r.orientation * r.axis).z()) > 0.9;
@@ -179,7 +181,7 @@ void finishRotor(BinRotor& r, const std::vector<Triangle>& tris, int species) {
       if (vertical) r.bottom = std::min(r.bottom, (r.orientation * *v).z());
     }
   }
-  r.mesh = std::make_shared<ToolMesh>("rotor", tris, species);
+  r.mesh = std::make_shared<ToolMesh>("rotor", tris, species, std::move(names));
 }
 
 }  // namespace dem

@@ -66,6 +66,8 @@ void Simulation::toolForces(StepStats& s) {
     ToolMesh& tool = *tools_[k];
     tool.force.setZero();
     tool.torque.setZero();
+    for (auto& f : tool.part_force) f.setZero();
+    for (auto& t : tool.part_torque) t.setZero();
     Vec3 lo, hi;
     tool.worldBounds(lo, hi);
     for (size_t i = 0; i < p_.size(); ++i) {
@@ -75,8 +77,9 @@ void Simulation::toolForces(StepStats& s) {
       if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
       Vec3 n, point;
       double overlap = 0.0;
+      int part = 0;
       Vec3& xi = tool_shear_[i * tools_.size() + k];
-      if (!tool.contact(c, r, n, overlap, point)) {
+      if (!tool.contact(c, r, n, overlap, point, &part)) {
         xi.setZero();  // the contact ended: its history goes
         continue;
       }
@@ -94,6 +97,8 @@ void Simulation::toolForces(StepStats& s) {
       p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, w));
       tool.force -= f.force;
       tool.torque += (point - tool.axis_point).cross(-f.force);
+      tool.part_force[static_cast<size_t>(part)] -= f.force;
+      tool.part_torque[static_cast<size_t>(part)] += (point - tool.axis_point).cross(-f.force);
       ++s.contacts;
     }
   }

@@ -21,16 +21,18 @@ Vec3 eig(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
 class Nearest : public btTriangleCallback {
  public:
   Nearest(const Vec3& p, double r) : p_(p), r_(r) {}
-  void processTriangle(btVector3* t, int, int) override {
+  void processTriangle(btVector3* t, int, int index) override {
     const Vec3 q = closestPointOnTriangle(p_, Triangle{eig(t[0]), eig(t[1]), eig(t[2])});
     const double d = (p_ - q).norm();
     if (d < r_ && d < best_) {
       best_ = d;
       point_ = q;
+      index_ = index;
       found_ = true;
     }
   }
   bool found_ = false;
+  int index_ = 0;
   double best_ = 1e300;
   Vec3 point_ = Vec3::Zero();
 
@@ -128,9 +130,16 @@ std::vector<Triangle> cylinderMesh(double r, double len, int n) {
   return out;
 }
 
-ToolMesh::ToolMesh(std::string name, std::vector<Triangle> tris, int species)
-    : name_(std::move(name)), triangles_(std::move(tris)), species_(species) {
+ToolMesh::ToolMesh(std::string name, std::vector<Triangle> tris, int species, std::vector<std::string> part_names)
+    : name_(std::move(name)), triangles_(std::move(tris)), species_(species), part_names_(std::move(part_names)) {
   if (triangles_.empty()) throw DemError("tool \"" + name_ + "\" has no triangles");
+  int parts = 0;
+  for (const auto& t : triangles_) {
+    if (t.part < 0) throw DemError("tool \"" + name_ + "\": a triangle has the negative part " + std::to_string(t.part));
+    parts = std::max(parts, t.part + 1);
+  }
+  part_force.assign(parts, Vec3::Zero());
+  part_torque.assign(parts, Vec3::Zero());
   mesh_ = std::make_unique<btTriangleMesh>();
   for (const auto& t : triangles_) mesh_->addTriangle(bt(t.a), bt(t.b), bt(t.c));
   shape_ = std::make_unique<btBvhTriangleMeshShape>(mesh_.get(), true);
@@ -150,7 +159,11 @@ void ToolMesh::setAxis(const Vec3& point, const Vec3& direction) {
   axis_direction = direction.normalized();
 }
 
-bool ToolMesh::contact(const Vec3& centre, double radius, Vec3& normal, double& overlap, Vec3& point) const {
+std::string ToolMesh::partName(size_t k) const {
+  return k < part_names_.size() ? part_names_[k] : "part " + std::to_string(k);
+}
+
+bool ToolMesh::contact(const Vec3& centre, double radius, Vec3& normal, double& overlap, Vec3& point, int* part) const {
   const Vec3 local = inverse_ * centre;
   Nearest cb(local, radius);
   shape_->processAllTriangles(&cb, bt(local - Vec3::Constant(radius)), bt(local + Vec3::Constant(radius)));
@@ -158,6 +171,7 @@ bool ToolMesh::contact(const Vec3& centre, double radius, Vec3& normal, double& 
   point = pose_ * cb.point_;
   normal = (centre - point) / cb.best_;
   overlap = radius - cb.best_;
+  if (part) *part = triangles_[static_cast<size_t>(cb.index_)].part;
   return true;
 }
 

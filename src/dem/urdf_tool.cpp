@@ -53,34 +53,42 @@ std::vector<Triangle> shapeTriangles(const urdf::Geometry& g, const UrdfMeshOpti
 }
 
 void collect(const urdf::ModelInterface& m, const urdf::Link& link, const Eigen::Isometry3d& to_link,
-             const UrdfMeshOptions& o, const std::string& source, std::vector<Triangle>& out) {
+             const UrdfMeshOptions& o, const std::string& source, std::vector<Triangle>& out,
+             std::vector<std::string>& names) {
   std::vector<urdf::CollisionSharedPtr> cols = link.collision_array;
   if (cols.empty() && link.collision) cols.push_back(link.collision);
+  const size_t before = out.size();
+  const int part = static_cast<int>(names.size());
   for (size_t k = 0; k < cols.size(); ++k) {
     if (!cols[k] || !cols[k]->geometry) continue;
     const std::string where = source + ": <link name=\"" + link.name + "\"> <collision> " + std::to_string(k);
     const Eigen::Isometry3d t = to_link * toEigen(cols[k]->origin);
     for (Triangle tri : shapeTriangles(*cols[k]->geometry, o, where)) {
       for (Vec3* v : {&tri.a, &tri.b, &tri.c}) *v = t * *v;
+      tri.part = part;
       out.push_back(tri);
     }
   }
+  if (out.size() > before) names.push_back(link.name);
   if (!o.fixed_children) return;
   for (const auto& j : link.child_joints) {
     if (j->type != urdf::Joint::FIXED) continue;
     const urdf::LinkConstSharedPtr child = m.getLink(j->child_link_name);
-    if (child) collect(m, *child, to_link * toEigen(j->parent_to_joint_origin_transform), o, source, out);
+    if (child) collect(m, *child, to_link * toEigen(j->parent_to_joint_origin_transform), o, source, out, names);
   }
 }
 
 }  // namespace
 
 std::vector<Triangle> urdfCollisionMesh(const urdf::ModelInterface& model, const std::string& link,
-                                        const UrdfMeshOptions& options, const std::string& source) {
+                                        const UrdfMeshOptions& options, const std::string& source,
+                                        std::vector<std::string>* part_names) {
   const urdf::LinkConstSharedPtr l = model.getLink(link);
   if (!l) throw DemError(source + ": no <link name=\"" + link + "\"> for the DEM tool");
   std::vector<Triangle> out;
-  collect(model, *l, Eigen::Isometry3d::Identity(), options, source, out);
+  std::vector<std::string> names;
+  collect(model, *l, Eigen::Isometry3d::Identity(), options, source, out, names);
+  if (part_names) *part_names = names;
   if (out.empty()) {
     throw DemError(source + ": <link name=\"" + link + "\"> has no <collision> geometry" +
                    (options.fixed_children ? " (nor any link fixed below it)" : ""));

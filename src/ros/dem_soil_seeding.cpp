@@ -8,6 +8,7 @@
 #include "agri_machine_stack/quality/indices_json.hpp"
 #include "agri_machine_stack/ros/dem_soil_node.hpp"
 #include "agri_machine_stack/ros/param_reader.hpp"
+#include "agri_machine_stack/ros/quality_ros_converter.hpp"
 #include "agri_machine_stack/ros/seeding_monitor_node.hpp"
 
 namespace agri_machine_stack {
@@ -96,16 +97,7 @@ void DemSoilNode::finishSeeding() {
     const auto& s = r.seeds[k];
     f << k << "," << s.sensor_time << "," << s.landing.x() << "," << s.landing.y() << "," << s.landing.z() << ","
       << s.rest.x() << "," << s.rest.y() << "," << s.rest.z() << "," << s.speed << "," << (s.on_straw ? 1 : 0) << "," << (s.in_bin ? 1 : 0) << "\n";
-    SeedDrop m;
-    m.header.stamp = stamp;
-    m.header.frame_id = bin_frame_;
-    m.row = static_cast<uint32_t>(seed_row_);
-    m.sensor_time = ros::Time(s.sensor_time);
-    m.position_valid = true;
-    m.position.x = s.rest.x();
-    m.position.y = s.rest.y();
-    m.position.z = s.rest.z();
-    seeds_pub_.publish(m);
+    seeds_pub_.publish(toSeedDrop(seed_row_, s.sensor_time, s.rest, stamp, bin_frame_));
   }
   const size_t n = r.seeds.size();
   summary_["seeding"] = {{"row", seed_row_},

@@ -6,6 +6,7 @@
 #include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/machine/machine_description.hpp"
 #include "agri_machine_stack/ros/param_reader.hpp"
+#include "agri_machine_stack/ros/quality_ros_converter.hpp"
 
 namespace agri_machine_stack {
 namespace ros_io {
@@ -85,16 +86,7 @@ void PlanterSimNode::onTimer(const ros::TimerEvent&) {
     row.last_pos = p;
     stamp = t.header.stamp;
     for (const auto& e : row.sim->advance(t.header.stamp.toSec(), p)) {
-      SeedDrop m;
-      m.header.stamp = ros::Time(e.land_time);
-      m.header.frame_id = odom_frame_;
-      m.row = static_cast<uint32_t>(e.row);
-      m.sensor_time = ros::Time(e.sensor_time);
-      m.position_valid = true;
-      m.position.x = e.position.x();
-      m.position.y = e.position.y();
-      m.position.z = e.position.z();
-      drop_pub_.publish(m);
+      drop_pub_.publish(toSeedDrop(e.row, e.sensor_time, e.position, ros::Time(e.land_time), odom_frame_));
     }
   }
   if (!stamp.isZero() && (stamp - last_fertilizer_).toSec() >= 1.0) {

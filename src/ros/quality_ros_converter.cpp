@@ -9,6 +9,20 @@
 namespace agri_machine_stack {
 namespace ros_io {
 
+SeedDrop toSeedDrop(int row, double sensor_time, const Eigen::Vector3d& position, const ros::Time& stamp,
+                    const std::string& frame) {
+  SeedDrop m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame;
+  m.row = static_cast<uint32_t>(row);
+  m.sensor_time = ros::Time(sensor_time);
+  m.position_valid = true;
+  m.position.x = position.x();
+  m.position.y = position.y();
+  m.position.z = position.z();
+  return m;
+}
+
 SpacingFigures toSpacingFigures(const quality::SpacingIndices& r) {
   SpacingFigures f;
   f.count = static_cast<uint32_t>(r.count);

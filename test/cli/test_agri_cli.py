@@ -317,6 +317,11 @@ class ScenarioReport(Base):
             f.write("t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n")
             for k in range(200):  # 0.4 s: more than one revolution at 275 r/min
                 f.write(f"{0.002 * (k + 1)},-50,0,0,-10,0\n")
+        with open(os.path.join(d, "tool_parts.csv"), "w") as f:
+            # Two knives driven against 10 and 20 N (torque = -F R, R = 0.227 m).
+            f.write("t_s,part,link,force_x_n,force_y_n,force_z_n,axis_torque_nm\n")
+            for k in range(200):
+                f.write(f"{0.002 * (k + 1)},0,knife_a,0,0,0,{-10 * 0.227}\n{0.002 * (k + 1)},1,knife_b,0,0,0,{-20 * 0.227}\n")
         r = self.run_report("cult", d)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(d, "report.json")) as f:
@@ -331,6 +336,15 @@ class ScenarioReport(Base):
         self.assertGreater(fig["analytic_mean_drive_torque_nm"], 0.0)
         self.assertLess(fig["analytic_mean_drive_torque_nm"], 0.227 * 4 * 4 * peak)
         self.assertGreater(os.path.getsize(os.path.join(d, "knife_force.png")), 1000)
+        # One knife: the DEM's peak and mean over the last revolution (10 and 20 N knives), the
+        # analytic Fs of one knife sampled every 2 deg (its peak at most the stroke's).
+        self.assertEqual(fig["knife_knives"], 2)
+        self.assertAlmostEqual(fig["knife_dem_peak_n"], 20.0, places=9)
+        self.assertAlmostEqual(fig["knife_dem_mean_n"], 15.0, places=9)
+        self.assertLessEqual(fig["knife_analytic_peak_n"], peak + 1e-9)
+        self.assertGreater(fig["knife_analytic_peak_n"], 0.9 * peak)
+        self.assertAlmostEqual(fig["knife_analytic_mean_n"] * 0.227 * 4 * 4, fig["analytic_mean_drive_torque_nm"],
+                               places=6)
 
     def test_plow_burial_beside_eq16(self):
         d = os.path.join(self.tmp, "plow")

@@ -109,3 +109,41 @@ TEST(ToolMesh, MovingPlateTakesForceTorqueAndPower) {
   EXPECT_GT(energy_in, ke * 0.999);
   EXPECT_LT(energy_in, 20 * ke);
 }
+
+TEST(ToolMesh, EachPartCarriesTheForceOfTheParticlesOnIt) {
+  // Two floor tiles as parts 0 and 1 of one tool, a light sphere resting on tile 0 and a
+  // heavy one on tile 1: each tile carries its own sphere's weight, the tool both.
+  Simulation sim(soilAndSteel(), SimulationOptions{});
+  const double r = 0.005;
+  sim.particles().add(Vec3(-0.05, 0.0, r), r, 1280.0, 0);
+  sim.particles().add(Vec3(0.05, 0.0, r), r, 3 * 1280.0, 0);
+  std::vector<Triangle> tris;
+  for (int k = 0; k < 2; ++k) {
+    for (Triangle t : boxMesh(Vec3(0.09, 0.1, 0.02))) {
+      for (Vec3* v : {&t.a, &t.b, &t.c}) *v += Vec3(k == 0 ? -0.05 : 0.05, 0, -0.01);
+      t.part = k;
+      tris.push_back(t);
+    }
+  }
+  auto floor = std::make_shared<ToolMesh>("tiles", tris, 1, std::vector<std::string>{"left"});
+  ASSERT_EQ(floor->partCount(), 2u);
+  EXPECT_EQ(floor->partName(0), "left");
+  EXPECT_EQ(floor->partName(1), "part 1");
+  floor->setAxis(Vec3::Zero(), Vec3::UnitY());
+  floor->setMotion(Eigen::Isometry3d::Identity(), Vec3::Zero(), Vec3::Zero());
+  sim.addTool(floor);
+  sim.initialise();
+  sim.run(static_cast<long>(0.05 / sim.dt()));
+  const double m0 = sim.particles().mass[0], m1 = sim.particles().mass[1], g = 9.81;
+  EXPECT_NEAR(floor->part_force[0].z(), -m0 * g, 0.01 * m0 * g);
+  EXPECT_NEAR(floor->part_force[1].z(), -m1 * g, 0.01 * m1 * g);
+  EXPECT_NEAR((floor->part_force[0] + floor->part_force[1] - floor->force).norm(), 0.0, 1e-12);
+  // About the y axis through the origin: (r x F)_y = -x F_z with F_z = -m g on the tile,
+  // so -0.05 m0 g for the tile at x = -0.05 m and +0.05 m1 g for the one at x = +0.05 m.
+  EXPECT_NEAR(floor->partAxisTorque(0), -0.05 * m0 * g, 0.02 * 0.05 * m0 * g);
+  EXPECT_NEAR(floor->partAxisTorque(1), 0.05 * m1 * g, 0.02 * 0.05 * m1 * g);
+  EXPECT_NEAR(floor->partAxisTorque(0) + floor->partAxisTorque(1), floor->axisTorque(), 1e-12);
+  Triangle bad = tris[0];
+  bad.part = -1;
+  EXPECT_THROW(ToolMesh("bad", {bad}, 1), DemError);
+}

@@ -80,6 +80,11 @@ TEST(UrdfTool, VrtRotorWithItsBladesFromTheShippedUrdf) {
   o.fixed_children = true;
   const auto t = urdfCollisionMesh(std::string(AMS_SOURCE_DIR) + "/urdf/vrt.urdf", "rotor_1", o);
   ASSERT_EQ(t.size(), 24u);  // two opposed blade plates of 12 triangles, the hub has none
+  // Each blade link is one part (its 12 triangles), in the order the URDF gives them.
+  EXPECT_EQ(t.front().part, 0);
+  EXPECT_EQ(t[11].part, 0);
+  EXPECT_EQ(t[12].part, 1);
+  EXPECT_EQ(t.back().part, 1);
   Vec3 lo, hi;
   bounds(t, lo, hi);
   // Spec 1.1: tip radius R = 0.10 m, blade edge 230 mm below the rotor frame.

@@ -26,8 +26,11 @@ struct UrdfMeshOptions {
 
 /// Throws DemError naming `source`, the link and the element when the link is missing, has
 /// no collision geometry, or uses a shape the DEM cannot mesh (sphere).
+/// Each link that gives geometry is one part (Triangle::part, in the order met);
+/// `part_names` (optional) gets their link names.
 std::vector<Triangle> urdfCollisionMesh(const urdf::ModelInterface& model, const std::string& link,
-                                        const UrdfMeshOptions& options, const std::string& source);
+                                        const UrdfMeshOptions& options, const std::string& source,
+                                        std::vector<std::string>* part_names = nullptr);
 /// Same, parsing the URDF file at `path` (mesh URLs resolve against options.package_root).
 std::vector<Triangle> urdfCollisionMesh(const std::string& path, const std::string& link,
                                         const UrdfMeshOptions& options);

@@ -4,10 +4,12 @@
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "agri_machine_stack/RowUniformity.h"
+#include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/SpacingFigures.h"
 #include "agri_machine_stack/quality/seeding_monitor.hpp"
 
@@ -16,6 +18,9 @@ namespace ros_io {
 
 SpacingFigures toSpacingFigures(const quality::SpacingIndices& r);
 RowUniformity toRowUniformity(const quality::RowStatus& s);
+/// A seed of `row` seen by the sensor at `sensor_time` (s), at `position` in `frame`.
+SeedDrop toSeedDrop(int row, double sensor_time, const Eigen::Vector3d& position, const ros::Time& stamp,
+                    const std::string& frame);
 
 /// Surface heights of one transverse profile from a downward profilometer scan: angle 0
 /// points straight down, so a return at range r and angle a lies r cos(a) below the sensor.
