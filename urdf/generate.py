@@ -249,8 +249,11 @@ def plow():
 # between the knives of a disc, inner discs 110 mm apart, outer width 445 mm.
 # CHOSEN: outer discs at +/-217.5 mm (knife 10 mm thick inside the 445 mm width), and a
 # 22.5 deg stagger from disc to disc so that one knife enters the soil at a time.
+# Knife (spec 1.4): a straight 10 mm thick chisel whose 70 mm edge runs radially inwards from
+# the tip at R (the edge length l of eq 8, spanning R - l to R); CHOSEN: 20 mm wide along the
+# axis, and straight (the 150 deg bend is not modelled).
 CULT = dict(radius=0.227, discs_y=(0.2175, 0.055, -0.055, -0.2175), knives_per_disc=4,
-            stagger_deg=22.5, hitch_ahead=0.60)
+            stagger_deg=22.5, hitch_ahead=0.60, edge=0.07, thickness=0.01, width=0.02)
 
 
 def cult():
@@ -263,7 +266,7 @@ def cult():
             phase = math.radians(d * c["stagger_deg"]) + k * 2 * math.pi / c["knives_per_disc"]
             blades.append((c["radius"], phase, y))
     rotor(u, "cult", "implement", (0, 0, c["radius"]), (0, 1, 0), blades, 0.035, 0.45,
-          box(0.04, 0.01, 0.02))
+          box(c["edge"], c["thickness"], c["width"]), blade_geom_origin=(-c["edge"] / 2, 0, 0))
     u.write("cult.urdf")
 
 

@@ -6,8 +6,8 @@
 # a 20 mm pan, knives 50 mm deep instead of 180 mm; the soil is the PLOW study's clay (the
 # spec gives no CULT DEM soil), bonded with CHOSEN parallel bonds (stiffness 1e8 / 5e7 N/m^3,
 # strength 166 kPa in tension and shear = the heavy clay's shear strength [sigma]); the
-# knives are the URDF's 40 x 10 x 20 mm collision boxes centred on R (not the 70 mm chisel
-# edge); a fixed time step of 40 us (the bonds' own period is 2.3 ms).
+# knives are the URDF's straight 70 x 10 x 20 mm chisels whose edge ends at R (the 150 deg
+# bend is not modelled); a fixed time step of 40 us (the bonds' own period is 2.3 ms).
 materials: materials_plow.yaml
 seed: 1
 bed: {length: 0.75, width: 0.6, tilled_depth: 0.06, pan_depth: 0.02, radius_min: 0.0045, radius_max: 0.0055,

@@ -96,8 +96,9 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     PloughBodySpec ps;
     for (const auto& kv : pl) {
       const std::string k = kv.first.as<std::string>();
-      if (k != "theta" && k != "delta_theta" && k != "scale" && k != "width") {
-        throw DemError(file + ": unknown key \"tool.plough." + k + "\" (theta, delta_theta, scale, width)");
+      if (k != "theta" && k != "delta_theta" && k != "scale" && k != "width" && k != "bodies" && k != "spacing") {
+        throw DemError(file + ": unknown key \"tool.plough." + k +
+                       "\" (theta, delta_theta, scale, width, bodies, spacing)");
       }
     }
     auto pnum = [&](const char* key, double def) {
@@ -111,8 +112,24 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     ps.delta_theta_deg = pnum("delta_theta", ps.delta_theta_deg);
     ps.scale = pnum("scale", ps.scale);
     ps.working_width = pnum("width", ps.working_width);
+    // A plough group (spec 2, eq 10): each further body one working width to -y and `spacing`
+    // behind (Ls cos theta0 = 0.5 m x cos 45 deg by default), so that it turns its slice into
+    // the furrow of the body ahead. Each body is one part of the tool.
+    const double bodies = pnum("bodies", 1.0);
+    const double spacing = pnum("spacing", 0.5 * std::cos(ps.share_angle_deg * M_PI / 180.0));
+    if (!(bodies >= 1 && bodies <= 8 && bodies == std::floor(bodies)) || !(spacing > 0)) {
+      throw DemError(file + ": tool.plough needs 1 <= bodies <= 8 (a whole number) and spacing > 0 m");
+    }
     try {
-      tris = ploughBodyMesh(ps);
+      const std::vector<Triangle> one = ploughBodyMesh(ps);
+      for (int b = 0; b < static_cast<int>(bodies); ++b) {
+        const Vec3 shift = -b * ps.scale * Vec3(spacing, ps.working_width, 0.0);
+        for (Triangle t : one) {
+          for (Vec3* v : {&t.a, &t.b, &t.c}) *v += shift;
+          t.part = b;
+          tris.push_back(t);
+        }
+      }
     } catch (const DemError& e) {
       throw DemError(file + ": tool.plough: " + e.what());
     }
@@ -121,8 +138,9 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     for (const auto& t : tris) {
       for (const Vec3* v : {&t.a, &t.b, &t.c}) r.radius = std::max(r.radius, std::abs(v->x()));
     }
-    r.source = "plough body theta " + std::to_string(ps.theta_deg) + " deg, delta_theta " +
-               std::to_string(ps.delta_theta_deg) + " deg, scale " + std::to_string(ps.scale);
+    r.source = (bodies > 1 ? std::to_string(static_cast<int>(bodies)) + " plough bodies" : std::string("plough body")) +
+               " theta " + std::to_string(ps.theta_deg) + " deg, delta_theta " + std::to_string(ps.delta_theta_deg) +
+               " deg, scale " + std::to_string(ps.scale);
   } else {
     // Typed-in plates: `blades` opposed plates, outer edge on the tip radius.
     r.radius = num(tl, "radius", 0.10, file);

@@ -128,3 +128,27 @@ TEST(UrdfTool, ErrorsNameTheLinkAndTheProblem) {
   EXPECT_NE(message("lost").find("none.stl"), std::string::npos);
   EXPECT_THROW(urdfCollisionMesh("/nonexistent.urdf", "x", {}), DemError);
 }
+
+TEST(UrdfTool, CultKnivesAre70mmEdgesEndingAtTheTipRadius) {
+  UrdfMeshOptions o;
+  o.fixed_children = true;
+  std::vector<std::string> names;
+  const urdf::ModelInterfaceSharedPtr m = urdf::parseURDFFile(std::string(AMS_SOURCE_DIR) + "/urdf/cult.urdf");
+  ASSERT_TRUE(m);
+  const auto t = urdfCollisionMesh(*m, "rotor_cult", o, "cult.urdf", &names);
+  ASSERT_EQ(names.size(), 16u);  // 4 discs x 4 knives, one part each
+  ASSERT_EQ(t.size(), 16u * 12u);
+  // Spec 1.4: the edge (l = 70 mm) runs radially from R - l to R = 227 mm; 10 mm thick.
+  std::vector<double> rmin(16, 1.0), rmax(16, 0.0);
+  for (const auto& tri : t) {
+    for (const Vec3* v : {&tri.a, &tri.b, &tri.c}) {
+      const double r = std::hypot(v->x(), v->z());  // the rotor axis is y
+      rmin[tri.part] = std::min(rmin[tri.part], r);
+      rmax[tri.part] = std::max(rmax[tri.part], r);
+    }
+  }
+  for (int k = 0; k < 16; ++k) {
+    EXPECT_NEAR(rmin[k], std::hypot(0.227 - 0.07, 0.005), 1e-9) << names[k];  // the inner corners
+    EXPECT_NEAR(rmax[k], std::hypot(0.227, 0.005), 1e-9) << names[k];  // the tip's corners
+  }
+}
