@@ -121,7 +121,7 @@ add_executable(agri src/cli/agri_main.cpp src/cli/blade_command.cpp src/cli/doe_
   src/cli/doe_report.cpp src/cli/sweep_command.cpp src/cli/quality_command.cpp
   src/cli/bag_command.cpp src/cli/dem_command.cpp src/cli/knife_command.cpp)
 target_include_directories(agri PRIVATE include)
-target_link_libraries(agri ams_core CLI11::CLI11 ${catkin_LIBRARIES})
+target_link_libraries(agri ams_core ams_ros CLI11::CLI11 ${catkin_LIBRARIES})
 target_include_directories(agri SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(agri ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_definitions(agri PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

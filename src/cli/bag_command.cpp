@@ -20,6 +20,7 @@
 #include "agri_machine_stack/io/csv_table.hpp"
 #include "agri_machine_stack/machine/machine_description.hpp"
 #include "agri_machine_stack/planter/row_unit_simulator.hpp"
+#include "agri_machine_stack/ros/quality_ros_converter.hpp"
 
 namespace agri_machine_stack {
 namespace cli {
@@ -83,16 +84,7 @@ sensor_msgs::Range depthReading(const ros::Time& s, double d) {
 
 agri_machine_stack::SeedDrop seedDrop(double sensor_t, double land_t, int row, bool valid,
                                       const Eigen::Vector3d& p) {
-  agri_machine_stack::SeedDrop m;
-  m.header.stamp = ros::Time(land_t);
-  m.header.frame_id = "odom";
-  m.row = static_cast<uint32_t>(row);
-  m.sensor_time = ros::Time(sensor_t);
-  m.position_valid = valid;
-  m.position.x = p.x();
-  m.position.y = p.y();
-  m.position.z = p.z();
-  return m;
+  return agri_machine_stack::ros_io::toSeedDrop(row, sensor_t, p, ros::Time(land_t), "odom", valid);
 }
 
 struct ImportOptions {

@@ -10,13 +10,13 @@ namespace agri_machine_stack {
 namespace ros_io {
 
 SeedDrop toSeedDrop(int row, double sensor_time, const Eigen::Vector3d& position, const ros::Time& stamp,
-                    const std::string& frame) {
+                    const std::string& frame, bool position_valid) {
   SeedDrop m;
   m.header.stamp = stamp;
   m.header.frame_id = frame;
   m.row = static_cast<uint32_t>(row);
   m.sensor_time = ros::Time(sensor_time);
-  m.position_valid = true;
+  m.position_valid = position_valid;
   m.position.x = position.x();
   m.position.y = position.y();
   m.position.z = position.z();

@@ -18,9 +18,10 @@ namespace ros_io {
 
 SpacingFigures toSpacingFigures(const quality::SpacingIndices& r);
 RowUniformity toRowUniformity(const quality::RowStatus& s);
-/// A seed of `row` seen by the sensor at `sensor_time` (s), at `position` in `frame`.
+/// A seed of `row` seen by the sensor at `sensor_time` (s), at `position` in `frame`
+/// (`position_valid` false: a log without landing positions).
 SeedDrop toSeedDrop(int row, double sensor_time, const Eigen::Vector3d& position, const ros::Time& stamp,
-                    const std::string& frame);
+                    const std::string& frame, bool position_valid = true);
 
 /// Surface heights of one transverse profile from a downward profilometer scan: angle 0
 /// points straight down, so a return at range r and angle a lies r cos(a) below the sensor.
