@@ -8,17 +8,19 @@
 namespace agri_machine_stack {
 namespace dem {
 
-SeedPlacement::SeedPlacement(Simulation& sim, const SeedSpec& spec, double x0, double x1, double y0, double y1,
-                             double floor_z)
+SeedPlacement::SeedPlacement(Simulation& sim, const SeedSpec& spec, double x0, double x1, double y0,
+                             double y1, double floor_z)
     : sim_(sim), spec_(spec), x0_(x0), x1_(x1), y0_(y0), y1_(y1), floor_z_(floor_z) {
   if (spec.species < 0 || static_cast<size_t>(spec.species) >= sim.materials().count()) {
     throw DemError("seeding: the materials have no \"seed\" species");
   }
-  if (!(spec.diameter > 0 && spec.diameter < 0.05) || !(spec.density > 0) || !(spec.clearance >= 0 && spec.clearance < 0.1) ||
-      !(spec.in_flight > 0)) {
+  if (!(spec.diameter > 0 && spec.diameter < 0.05) || !(spec.density > 0) ||
+      !(spec.clearance >= 0 && spec.clearance < 0.1) || !(spec.in_flight > 0)) {
     std::ostringstream s;
-    s << "seeding: needs 0 < diameter < 0.05 m, density > 0 kg/m^3 and 0 <= clearance < 0.1 m (diameter " << spec.diameter
-      << ", density " << spec.density << ", clearance " << spec.clearance << ", in_flight " << spec.in_flight << ")";
+    s << "seeding: needs 0 < diameter < 0.05 m, density > 0 kg/m^3 and 0 <= clearance < 0.1 m "
+         "(diameter "
+      << spec.diameter << ", density " << spec.density << ", clearance " << spec.clearance
+      << ", in_flight " << spec.in_flight << ")";
     throw DemError(s.str());
   }
   if (!(x1 > x0) || !(y1 > y0)) throw DemError("seeding: the seeding area is empty");
@@ -41,8 +43,8 @@ double SeedPlacement::restingHeight(double x, double y) const {
 uint32_t SeedPlacement::drop(double x, double y, double sensor_time, const Vec3& v) {
   if (!inside(x, y) || !std::isfinite(x) || !std::isfinite(y)) {
     std::ostringstream s;
-    s << "seeding: a seed at x = " << x << " m, y = " << y << " m lands outside the seeding area [" << x0_ << ", " << x1_
-      << "] x [" << y0_ << ", " << y1_ << "] m";
+    s << "seeding: a seed at x = " << x << " m, y = " << y << " m lands outside the seeding area ["
+      << x0_ << ", " << x1_ << "] x [" << y0_ << ", " << y1_ << "] m";
     throw DemError(s.str());
   }
   const Vec3 at(x, y, restingHeight(x, y) + spec_.clearance);

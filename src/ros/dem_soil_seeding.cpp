@@ -44,12 +44,13 @@ void DemSoilNode::startSeeding() {
   // the particles in the bin and the seed, when that is longer than the pass's step.
   double step = seeding_->seedStep();
   const auto& p = sim.particles();
-  for (size_t i = 0; i < p.size(); ++i) step = std::min(step, sim.rayleighStep(p.species[i], p.radius[i]));
+  for (size_t i = 0; i < p.size(); ++i)
+    step = std::min(step, sim.rayleighStep(p.species[i], p.radius[i]));
   seeding_dt_ = std::max(sim.dt(), step);
   sim.setTimeStep(seeding_dt_);
   seeding_start_ = sim.time();
-  ROS_INFO("dem_soil: seeding row %d (%s, Xr %.3f m) into the bin, DEM step %.2e s", seed_row_, seed_crop_.c_str(),
-           seed_xr_, seeding_dt_);
+  ROS_INFO("dem_soil: seeding row %d (%s, Xr %.3f m) into the bin, DEM step %.2e s", seed_row_,
+           seed_crop_.c_str(), seed_xr_, seeding_dt_);
 }
 
 bool DemSoilNode::seedingTick(double t_next) {
@@ -77,11 +78,15 @@ bool DemSoilNode::seedingTick(double t_next) {
   const double settle = run_->config().seeding->settle_s;
   // Done when the row has left the bin and its seeds have settled (soil still landing may
   // roll them on: at rest means slower than the seed_rest_speed).
-  if (row_past_bin_ && sim.time() >= last_drop_t_ + settle && seeding_->maxSpeed() < seed_rest_speed_) return true;
+  if (row_past_bin_ && sim.time() >= last_drop_t_ + settle &&
+      seeding_->maxSpeed() < seed_rest_speed_)
+    return true;
   if (sim.time() - seeding_start_ > seeding_timeout_) {
-    ROS_WARN("dem_soil: row %d has not passed the bin's end %.0f s after the pass (seeding_timeout, %zu drops seen); "
-             "measuring the %zu seeds in the bin",
-             seed_row_, seeding_timeout_, drops_seen_, seeding_->count());
+    ROS_WARN(
+        "dem_soil: row %d has not passed the bin's end %.0f s after the pass (seeding_timeout, %zu "
+        "drops seen); "
+        "measuring the %zu seeds in the bin",
+        seed_row_, seeding_timeout_, drops_seen_, seeding_->count());
     return true;
   }
   return false;
@@ -90,13 +95,15 @@ bool DemSoilNode::seedingTick(double t_next) {
 void DemSoilNode::finishSeeding() {
   const dem::SeedPlacementResults r = seeding_->results(seed_xr_, run_->strawSpecies());
   std::ofstream f(dir_ + "/seeds.csv");
-  f << "seed,sensor_time_s,landing_x_m,landing_y_m,landing_z_m,rest_x_m,rest_y_m,rest_z_m,speed_mps,on_straw,in_bin\n";
+  f << "seed,sensor_time_s,landing_x_m,landing_y_m,landing_z_m,rest_x_m,rest_y_m,rest_z_m,speed_"
+       "mps,on_straw,in_bin\n";
   f.precision(9);
   const ros::Time stamp(clockTime());
   for (size_t k = 0; k < r.seeds.size(); ++k) {
     const auto& s = r.seeds[k];
-    f << k << "," << s.sensor_time << "," << s.landing.x() << "," << s.landing.y() << "," << s.landing.z() << ","
-      << s.rest.x() << "," << s.rest.y() << "," << s.rest.z() << "," << s.speed << "," << (s.on_straw ? 1 : 0) << "," << (s.in_bin ? 1 : 0) << "\n";
+    f << k << "," << s.sensor_time << "," << s.landing.x() << "," << s.landing.y() << ","
+      << s.landing.z() << "," << s.rest.x() << "," << s.rest.y() << "," << s.rest.z() << ","
+      << s.speed << "," << (s.on_straw ? 1 : 0) << "," << (s.in_bin ? 1 : 0) << "\n";
     seeds_pub_.publish(toSeedDrop(seed_row_, s.sensor_time, s.rest, stamp, bin_frame_));
   }
   const size_t n = r.seeds.size();
@@ -115,10 +122,13 @@ void DemSoilNode::finishSeeding() {
                          {"simulated_s", run_->sim().time() - seeding_start_},
                          {"landing", quality::toJson(r.landing)},
                          {"rest", quality::toJson(r.rest)}};
-  summary_["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  summary_["wall_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
   std::ofstream(dir_ + "/summary.json") << summary_.dump(2) << "\n";
-  ROS_INFO("dem_soil: %zu seeds in the bin (%zu on straw), qualified %.1f %% at rest (%.1f %% where they landed)", n,
-           r.on_straw, r.rest.qualified_index, r.landing.qualified_index);
+  ROS_INFO(
+      "dem_soil: %zu seeds in the bin (%zu on straw), qualified %.1f %% at rest (%.1f %% where "
+      "they landed)",
+      n, r.on_straw, r.rest.qualified_index, r.landing.qualified_index);
 }
 
 }  // namespace ros_io

@@ -12,10 +12,11 @@
 
 using namespace agri_machine_stack::dem;
 
-
 TEST(BinRotor, APloughGroupHasOneShiftedBodyPerPart) {
-  const YAML::Node one = YAML::Load("{plough: {theta: 12, delta_theta: 11, scale: 0.5}, speed: 1.1, depth: 0.1}");
-  const YAML::Node two = YAML::Load("{plough: {theta: 12, delta_theta: 11, scale: 0.5, bodies: 2}, speed: 1.1, depth: 0.1}");
+  const YAML::Node one =
+      YAML::Load("{plough: {theta: 12, delta_theta: 11, scale: 0.5}, speed: 1.1, depth: 0.1}");
+  const YAML::Node two = YAML::Load(
+      "{plough: {theta: 12, delta_theta: 11, scale: 0.5, bodies: 2}, speed: 1.1, depth: 0.1}");
   const BinRotor r1 = makeBinRotor(one, "s.yaml", ".", 0.6, 0);
   const BinRotor r2 = makeBinRotor(two, "s.yaml", ".", 0.6, 0);
   ASSERT_EQ(r1.mesh->partCount(), 1u);
@@ -38,19 +39,23 @@ TEST(BinRotor, APloughGroupHasOneShiftedBodyPerPart) {
 }
 
 TEST(BinRotor, TypedPlatesAreOnePartPerBlade) {
-  const BinRotor r = makeBinRotor(YAML::Load("{radius: 0.1, blades: 3, rpm: 240, speed: 1.2}"), "s.yaml", ".", 0.5, 0);
+  const BinRotor r = makeBinRotor(YAML::Load("{radius: 0.1, blades: 3, rpm: 240, speed: 1.2}"),
+                                  "s.yaml", ".", 0.5, 0);
   EXPECT_EQ(r.mesh->partCount(), 3u);
   EXPECT_EQ(r.mesh->triangleCount(), 36u);
 }
 
 TEST(BinRotor, BadPloughGroupsAreRefusedNamingTheKey) {
   for (const char* bad : {"bodies: 0", "bodies: 2.5", "bodies: 9", "spacing: -0.1"}) {
-    const YAML::Node t = YAML::Load(std::string("{plough: {theta: 12, delta_theta: 11, ") + bad + "}, speed: 1}");
+    const YAML::Node t =
+        YAML::Load(std::string("{plough: {theta: 12, delta_theta: 11, ") + bad + "}, speed: 1}");
     try {
       makeBinRotor(t, "s.yaml", ".", 0.6, 0);
       FAIL() << bad << " was accepted";
     } catch (const DemError& e) {
-      EXPECT_NE(std::string(e.what()).find("s.yaml: tool.plough needs 1 <= bodies <= 8"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("s.yaml: tool.plough needs 1 <= bodies <= 8"),
+                std::string::npos)
+          << e.what();
     }
   }
   try {

@@ -32,9 +32,11 @@ Bin makeBin(bool with_straw) {
     }
   }
   SimulationOptions o;
-  o.dt = 0.2 * std::min(rayleighTime(m.species(b.seed), 0.5 * kSeedD), rayleighTime(m.species(b.soil), kSoilR));
+  o.dt = 0.2 * std::min(rayleighTime(m.species(b.seed), 0.5 * kSeedD),
+                        rayleighTime(m.species(b.soil), kSoilR));
   b.sim = std::make_unique<Simulation>(m, o);
-  b.sim->particles().add(Vec3(0.5, 0.0, kSoilR), kSoilR, 1850.0, b.soil);  // a resting soil sphere at x = 0.5
+  b.sim->particles().add(Vec3(0.5, 0.0, kSoilR), kSoilR, 1850.0,
+                         b.soil);  // a resting soil sphere at x = 0.5
   if (with_straw) {
     std::vector<Vec3> c;
     for (int k = 0; k < 11; ++k) c.push_back(Vec3(0.2 + 0.004 * k, 0.0, 0.004));
@@ -54,14 +56,17 @@ SeedSpec spec(int species) {
   return s;
 }
 
-void settle(Simulation& sim, double seconds) { sim.run(static_cast<long>(std::ceil(seconds / sim.dt()))); }
+void settle(Simulation& sim, double seconds) {
+  sim.run(static_cast<long>(std::ceil(seconds / sim.dt())));
+}
 }  // namespace
 
 TEST(SeedPlacement, TheDropHeightClearsTheHighestParticleOrTheFloor) {
   Bin b = makeBin(false);
   SeedPlacement sp(*b.sim, spec(b.seed), -1.0, 1.0, -1.0, 1.0, 0.0);
   const double r = 0.5 * kSeedD, z0 = b.sim->particles().z[0];
-  EXPECT_NEAR(sp.restingHeight(0.5, 0.0), z0 + kSoilR + r, 1e-12);  // straight above: touching on top
+  EXPECT_NEAR(sp.restingHeight(0.5, 0.0), z0 + kSoilR + r,
+              1e-12);  // straight above: touching on top
   // 4 mm to the side: the centres 8 mm apart, 4 mm of it horizontal.
   EXPECT_NEAR(sp.restingHeight(0.504, 0.0), z0 + std::sqrt(0.008 * 0.008 - 0.004 * 0.004), 1e-12);
   EXPECT_NEAR(sp.restingHeight(0.3, 0.0), r, 1e-12);  // nothing there: on the floor
@@ -83,7 +88,8 @@ TEST(SeedPlacement, SeedsOnAFlatFloorRestWhereTheyLandWithTheHandCountedIndices)
   ASSERT_EQ(r.seeds.size(), 5u);
   for (const auto& s : r.seeds) {
     EXPECT_NEAR(s.rest.x(), s.landing.x(), 1e-5);
-    EXPECT_NEAR(s.rest.z(), 0.5 * kSeedD, 0.03 * 0.5 * kSeedD);  // on the floor, a Hertz overlap below r
+    EXPECT_NEAR(s.rest.z(), 0.5 * kSeedD,
+                0.03 * 0.5 * kSeedD);  // on the floor, a Hertz overlap below r
     EXPECT_LT(s.speed, 1e-3);
     EXPECT_FALSE(s.on_straw);
   }
@@ -103,7 +109,8 @@ TEST(SeedPlacement, ASeedThatRollsOutOfTheBinIsCountedAndLeftOutOfTheIndices) {
   Bin b = makeBin(false);
   SeedPlacement sp(*b.sim, spec(b.seed), 0.0, 0.45, -0.1, 0.1, 0.0);
   for (double x : {0.0, 0.08, 0.16, 0.24}) sp.drop(x, 0.0, x);
-  b.sim->particles().setVelocity(b.sim->particles().size() - 4, Vec3(-1.0, 0, 0));  // the first one rolls out
+  b.sim->particles().setVelocity(b.sim->particles().size() - 4,
+                                 Vec3(-1.0, 0, 0));  // the first one rolls out
   settle(*b.sim, 0.3);
   const SeedPlacementResults r = sp.results(0.08, -1);
   EXPECT_FALSE(r.seeds[0].in_bin);
@@ -119,7 +126,7 @@ TEST(SeedPlacement, ASeedAddedMidRunMeetsTheParticlesAlreadyThere) {
   settle(*b.sim, 0.02);
   SeedPlacement sp(*b.sim, spec(b.seed), 0.0, 1.0, -0.1, 0.1, 0.0);
   const double z_top = b.sim->particles().z[0] + kSoilR + 0.5 * kSeedD;
-  sp.drop(0.5, 0.0, 0.0);  // straight above the soil sphere
+  sp.drop(0.5, 0.0, 0.0);         // straight above the soil sphere
   EXPECT_EQ(sp.maxSpeed(), 0.0);  // dropped at rest
   b.sim->run(20);
   EXPECT_GT(sp.maxSpeed(), 0.0);  // falling

@@ -15,38 +15,40 @@ namespace agri_machine_stack {
 namespace dem {
 
 struct SeedSpec {
-  int species = -1;         ///< the materials' "seed" species
-  double diameter = 0.0065; ///< m
-  double density = 1200.0;  ///< kg/m^3
-  double clearance = 0.001; ///< m: gap between the seed and the highest particle below it at the drop
-  double in_flight = 1.0;   ///< m/s: particles faster than this are in flight, not under the seed
+  int species = -1;          ///< the materials' "seed" species
+  double diameter = 0.0065;  ///< m
+  double density = 1200.0;   ///< kg/m^3
+  double clearance =
+      0.001;  ///< m: gap between the seed and the highest particle below it at the drop
+  double in_flight = 1.0;  ///< m/s: particles faster than this are in flight, not under the seed
 };
 
 struct SeedRest {
-  uint32_t id = 0;           ///< particle id
-  double sensor_time = 0.0;  ///< s, as the planter gave it
+  uint32_t id = 0;              ///< particle id
+  double sensor_time = 0.0;     ///< s, as the planter gave it
   Vec3 landing = Vec3::Zero();  ///< where the planter put it (bin frame; z: the drop height)
-  Vec3 rest = Vec3::Zero();  ///< where it is now
-  double speed = 0.0;        ///< m/s now
-  bool on_straw = false;     ///< touching a straw particle
-  bool in_bin = true;        ///< resting inside the seeding area (else rolled or thrown out)
+  Vec3 rest = Vec3::Zero();     ///< where it is now
+  double speed = 0.0;           ///< m/s now
+  bool on_straw = false;        ///< touching a straw particle
+  bool in_bin = true;           ///< resting inside the seeding area (else rolled or thrown out)
 };
 
 struct SeedPlacementResults {
-  std::vector<SeedRest> seeds;          ///< in drop order
-  quality::SpacingIndices landing;      ///< along-row spacings of the landing points (x sorted)
-  quality::SpacingIndices rest;         ///< along-row spacings of the rest positions in the bin (x sorted)
-  size_t left_bin = 0;                  ///< seeds no longer in the seeding area (out of the open end)
-  size_t on_straw = 0;                  ///< seeds resting on straw
-  double mean_shift = 0.0;              ///< m: mean horizontal distance from landing to rest (in the bin)
-  double lateral_sd = 0.0;              ///< m: sd (n - 1) of the rest positions across the row (in the bin)
+  std::vector<SeedRest> seeds;      ///< in drop order
+  quality::SpacingIndices landing;  ///< along-row spacings of the landing points (x sorted)
+  quality::SpacingIndices rest;  ///< along-row spacings of the rest positions in the bin (x sorted)
+  size_t left_bin = 0;           ///< seeds no longer in the seeding area (out of the open end)
+  size_t on_straw = 0;           ///< seeds resting on straw
+  double mean_shift = 0.0;       ///< m: mean horizontal distance from landing to rest (in the bin)
+  double lateral_sd = 0.0;  ///< m: sd (n - 1) of the rest positions across the row (in the bin)
 };
 
 class SeedPlacement {
  public:
   /// Seeds may land in [x0, x1] x [y0, y1] of the bin (m); `floor_z` is the bin floor.
   /// Throws DemError for an unknown species or a diameter, density or clearance out of range.
-  SeedPlacement(Simulation& sim, const SeedSpec& spec, double x0, double x1, double y0, double y1, double floor_z);
+  SeedPlacement(Simulation& sim, const SeedSpec& spec, double x0, double x1, double y0, double y1,
+                double floor_z);
 
   bool inside(double x, double y) const { return x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_; }
   /// Height (m) at which a seed centre at (x, y) just touches the highest particle there
