@@ -134,9 +134,15 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
       throw DemError(file + ": tool.plough: " + e.what());
     }
     r.omega = 0.0;
-    r.radius = 0.0;  // the forward reach of the body from its frame origin, for the worked length
+    // The group's reach ahead of and behind its frame origin (the first body's share point),
+    // for the worked length: soil is worked once the last body has passed it.
+    r.radius = 0.0;
+    r.reach_back = 0.0;
     for (const auto& t : tris) {
-      for (const Vec3* v : {&t.a, &t.b, &t.c}) r.radius = std::max(r.radius, std::abs(v->x()));
+      for (const Vec3* v : {&t.a, &t.b, &t.c}) {
+        r.radius = std::max(r.radius, v->x());
+        r.reach_back = std::max(r.reach_back, -v->x());
+      }
     }
     r.source = (bodies > 1 ? std::to_string(static_cast<int>(bodies)) + " plough bodies" : std::string("plough body")) +
                " theta " + std::to_string(ps.theta_deg) + " deg, delta_theta " + std::to_string(ps.delta_theta_deg) +

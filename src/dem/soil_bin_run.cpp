@@ -292,7 +292,7 @@ void SoilBinRun::prepare() {
 }
 
 std::pair<double, double> SoilBinRun::workedX() const {
-  return {std::max(0.0, rotor_.x0 + rotor_.radius), std::min(cfg_.bed.length, rotor_.x0 + cfg_.distance - rotor_.radius)};
+  return {std::max(0.0, rotor_.x0 + rotor_.radius), std::min(cfg_.bed.length, rotor_.x0 + cfg_.distance - rotor_.back())};
 }
 
 std::pair<double, double> SoilBinRun::stripY() const {

@@ -36,6 +36,10 @@ TEST(BinRotor, APloughGroupHasOneShiftedBodyPerPart) {
   EXPECT_NEAR(hi2.y(), hi1.y(), 1e-12);
   EXPECT_NEAR(lo2.z(), lo1.z(), 1e-12);
   EXPECT_NE(r2.source.find("2 plough bodies"), std::string::npos) << r2.source;
+  // The reach for the worked length: ahead of the first share, behind the last body.
+  EXPECT_NEAR(r2.radius, hi1.x(), 1e-12);
+  EXPECT_NEAR(r2.back(), dx - lo1.x(), 1e-12);
+  EXPECT_NEAR(r1.back(), -lo1.x(), 1e-12);
 }
 
 TEST(BinRotor, TypedPlatesAreOnePartPerBlade) {

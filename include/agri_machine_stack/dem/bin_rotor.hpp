@@ -17,7 +17,9 @@ struct BinRotor {
   std::shared_ptr<ToolMesh> mesh;  ///< every blade, in the rotor frame
   Vec3 axis = Vec3::UnitZ();  ///< rotor axis in the rotor frame (URDF <axis>)
   Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< rotor frame in the bin
-  double radius = 0.1;   ///< tip radius (m)
+  double radius = 0.1;   ///< tip radius (m); a plough's forward reach from its frame origin
+  double reach_back = -1.0;  ///< m the tool reaches behind its frame origin (< 0: radius)
+  double back() const { return reach_back >= 0 ? reach_back : radius; }
   double bottom = 0.0;   ///< lowest mesh point in the rotor frame's vertical (m)
   double omega = 0.0, speed = 0.0, x0 = 0.0, y = 0.0, z_bottom = 0.0;
   std::string source;    ///< where the blades came from, for the summary
