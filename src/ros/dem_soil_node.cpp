@@ -166,9 +166,20 @@ bool DemSoilNode::sampleRotor() {
     return pose;
   };
   if (!bin_placed_) {
-    // The first sample only gives the twist; the bin is laid at the second, where the DEM
-    // starts (or continues) with the rotor exactly at its start (or checkpoint) pose.
-    if (!first_sample_) {
+    // The pass starts once the tool travels: the tractor stands until the driver's first
+    // cmd_vel arrives, and that wait (wall-time dependent) must not count as pass time.
+    // The bin is laid at the second of two samples that both moved; the first of them gives
+    // the twist, and the DEM starts (or continues) with the rotor exactly at its start (or
+    // checkpoint) pose.
+    const bool moved =
+        first_sample_ && (odom_rotor.translation() - first_sample_->second.translation()).norm() > kStillM;
+    const bool steady = moved && was_moving_;
+    was_moving_ = moved;
+    if (!steady) {
+      if (first_sample_ && !moved) {
+        ROS_INFO_THROTTLE(5.0, "dem_soil: %s stands still at t = %.3f s; the pass starts when it moves (cmd_vel?)",
+                          rotor_link_.c_str(), t.toSec());
+      }
       first_sample_ = std::make_pair(t.toSec(), odom_rotor);
       return true;
     }

@@ -97,6 +97,8 @@ class DemSoilNode {
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
   std::optional<std::pair<double, Eigen::Isometry3d>> first_sample_;  ///< (clock s, odom pose)
+  bool was_moving_ = false;  ///< the rotor moved between the last two samples before the pass
+  static constexpr double kStillM = 1e-6;  ///< m between samples below which the tool stands
   nlohmann::json summary_;  ///< the report (summary.json), the seeding added when it ends
 
   // Seeding: parameters, the drops stored by the callback, the seeds in the bin.
