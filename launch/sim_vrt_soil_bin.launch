@@ -13,6 +13,7 @@
   <arg name="stop_after" default="0"/>            <!-- s of pass time: checkpoint and stop (0: run to the end) -->
   <arg name="record" default=""/>                 <!-- bag path; empty: no bag -->
   <arg name="tf_timeout" default="30"/>           <!-- s of wall time -->
+  <arg name="drive_settle" default="0"/>          <!-- s of simulated time the tractor stands before it sets off (the pass starts when it moves) -->
   <arg name="rviz" default="false"/>
   <include file="$(find agri_machine_stack)/launch/soil_bin.launch">
     <arg name="machine" value="vrt"/>
@@ -26,6 +27,7 @@
     <arg name="stop_after" value="$(arg stop_after)"/>
     <arg name="record" value="$(arg record)"/>
     <arg name="tf_timeout" value="$(arg tf_timeout)"/>
+    <arg name="drive_settle" value="$(arg drive_settle)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 </launch>

@@ -14,6 +14,7 @@
   <arg name="record" default=""/>                 <!-- bag path; empty: no bag -->
   <arg name="tf_timeout" default="30"/>           <!-- s of wall time -->
   <arg name="seed_row" default="0"/>              <!-- planter row seeded into the bin after the pass (0: none) -->
+  <arg name="drive_settle" default="0"/>          <!-- s of simulated time the tractor stands before it sets off -->
   <arg name="rviz" default="false"/>
   <arg name="pkg" value="$(find agri_machine_stack)"/>
   <param name="use_sim_time" value="true"/>
@@ -29,7 +30,7 @@
     <param name="speed" value="$(arg speed)" type="double"/>
     <param name="straight_length" value="1000.0"/>
     <param name="turn_angle" value="0.0"/>
-    <param name="settle" value="0.0"/>
+    <param name="settle" value="$(arg drive_settle)" type="double"/>
   </node>
   <node pkg="agri_machine_stack" type="dem_soil_node" name="dem_soil" required="true" output="screen">
     <rosparam command="load" file="$(arg pkg)/config/dem_soil_node.yaml"/>

@@ -38,5 +38,25 @@ Eigen::Isometry3d ToolPoseFollower::poseAt(double t) const {
   return p;
 }
 
+Eigen::Matrix3d spinAbout(const Eigen::Matrix3d& r, const Vec3& axis) {
+  const Eigen::Quaterniond q(r);
+  const Vec3 a = axis.normalized();
+  Eigen::Quaterniond twist(q.w(), 0.0, 0.0, 0.0);
+  twist.vec() = q.vec().dot(a) * a;
+  if (twist.norm() < 1e-12) return Eigen::Matrix3d::Identity();
+  return twist.normalized().toRotationMatrix();
+}
+
+Eigen::Isometry3d quantisedPose(const Eigen::Isometry3d& pose) {
+  auto snap = [](double v, double grid) { return std::round(v / grid) * grid; };
+  Eigen::Quaterniond q(pose.linear());
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  for (int k = 0; k < 4; ++k) q.coeffs()[k] = snap(q.coeffs()[k], kQuatGrid);
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = q.normalized().toRotationMatrix();
+  for (int k = 0; k < 3; ++k) out.translation()[k] = snap(pose.translation()[k], kPoseGridM);
+  return out;
+}
+
 }  // namespace dem
 }  // namespace agri_machine_stack

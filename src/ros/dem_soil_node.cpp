@@ -147,6 +147,14 @@ void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time&
     // The restarted kinematics turn the rotor from their own start: a constant turn in the
     // rotor frame brings the blades back to where the checkpoint left them.
     phase_fix_ = (bin_from_odom_ * odom_rotor).linear().transpose() * resume_pose_->linear();
+  } else {
+    // A new pass starts with the blades at the rotor's start phase (its joint zero, as `agri
+    // dem run` starts them): the clock at which the tractor sets off, which depends on when
+    // the driver came up, must not choose where the first blade enters the soil. Only the
+    // spin about the rotor axis is taken out; the tilt stays as tf gives it.
+    const dem::BinRotor& rotor = run_->rotor();
+    phase_fix_ = dem::spinAbout((bin_from_odom_ * odom_rotor).linear().transpose() * rotor.mesh->pose().linear(),
+                                rotor.axis);
   }
   geometry_msgs::TransformStamped tf = tf2::eigenToTransform(bin_from_odom_.inverse());
   tf.header.stamp = t;
@@ -163,7 +171,7 @@ bool DemSoilNode::sampleRotor() {
   auto inBin = [&](const Eigen::Isometry3d& o) {
     Eigen::Isometry3d pose = bin_from_odom_ * o;
     pose.linear() = pose.linear() * phase_fix_;
-    return pose;
+    return dem::quantisedPose(pose);
   };
   if (!bin_placed_) {
     // The pass starts once the tool travels: the tractor stands until the driver's first
@@ -180,30 +188,30 @@ bool DemSoilNode::sampleRotor() {
         ROS_INFO_THROTTLE(5.0, "dem_soil: %s stands still at t = %.3f s; the pass starts when it moves (cmd_vel?)",
                           rotor_link_.c_str(), t.toSec());
       }
-      first_sample_ = std::make_pair(t.toSec(), odom_rotor);
+      first_sample_ = std::make_pair(static_cast<int64_t>(t.toNSec()), odom_rotor);
       return true;
     }
     placeBin(odom_rotor, t);
-    follower_.add(first_sample_->first, inBin(first_sample_->second));
+    ros_t0_ns_ = static_cast<int64_t>(t.toNSec());
+    follower_.add(sincePassClock(first_sample_->first), inBin(first_sample_->second));
   }
-  follower_.add(t.toSec(), inBin(odom_rotor));
-  if (ros_t0_ == 0.0) ros_t0_ = t.toSec();
+  follower_.add(sincePassClock(static_cast<int64_t>(t.toNSec())), inBin(odom_rotor));
   ROS_DEBUG("dem_soil: rotor at %.4f %.4f %.4f m, v = %.3f m/s, w = %.3f rad/s", follower_.lastPose().translation().x(),
             follower_.lastPose().translation().y(), follower_.lastPose().translation().z(), follower_.linear().x(),
             follower_.angular().z());
   return true;
 }
 
-void DemSoilNode::stepDemTo(double ros_t) {
+void DemSoilNode::stepDemTo(int64_t clock_ns) {
   dem::Simulation& sim = run_->sim();
   const dem::BinRotor& rotor = run_->rotor();
-  const double target = dem_t0_ + (ros_t - ros_t0_);
+  const double target = dem_t0_ + sincePassClock(clock_ns);
   double torque = 0.0, power = 0.0;
   dem::Vec3 force = dem::Vec3::Zero(), moment = dem::Vec3::Zero();
   long n = 0;
   while (sim.time() + 0.5 * sim.dt() < target) {
     if (phase_ == Phase::kPass) {
-      rotor.setPose(follower_.poseAt(ros_t0_ + (sim.time() + sim.dt() - dem_t0_)), follower_.linear(),
+      rotor.setPose(follower_.poseAt(sim.time() + sim.dt() - dem_t0_), follower_.linear(),
                     follower_.angular());
     }
     try {
@@ -219,7 +227,8 @@ void DemSoilNode::stepDemTo(double ros_t) {
     ++n;
   }
   if (n == 0 || phase_ != Phase::kPass) return;
-  const ros::Time stamp(ros_t);
+  ros::Time stamp;
+  stamp.fromNSec(static_cast<uint64_t>(clock_ns));
   wrench_pub_.publish(toWrench(force / n, moment / n, stamp, bin_frame_));
   ToolPower tp;
   tp.header.stamp = stamp;
@@ -272,10 +281,9 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
       }
       return;
     }
-    const double now_t = clock_ns_ * 1e-9;
-    if (follower_.ready() && now_t > ros_t0_) {
+    if (follower_.ready() && clock_ns_ > ros_t0_ns_) {
       // The DEM moves up to the sample just taken: the rotor runs between the last two.
-      stepDemTo(now_t);
+      stepDemTo(clock_ns_);
       ++chunks_;
       const auto& rotor = run_->rotor();
       const double x = rotor.mesh->pose().translation().x();
@@ -294,7 +302,7 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
       }
     }
   } else if (phase_ == Phase::kLanding) {
-    stepDemTo(t_next);
+    stepDemTo(clock_ns_ + step_ns_);
     if (run_->sim().time() + 0.5 * run_->sim().dt() >= land_until_) {
       finishPass();
       phase_ = Phase::kLinger;
@@ -304,7 +312,7 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
       }
     }
   } else if (phase_ == Phase::kSeeding) {
-    if (seedingTick(t_next)) {
+    if (seedingTick(clock_ns_ + step_ns_)) {
       finishSeeding();
       linger_until_ = t_next + linger_;
       phase_ = Phase::kLinger;
@@ -419,7 +427,7 @@ bool DemSoilNode::loadNodeCheckpoint() {
   if (phase_ == Phase::kLanding) {
     // The rotor already stands lifted: landing goes on from the clock's start, no tf needed.
     run_->rotor().setPose(*resume_pose_, dem::Vec3::Zero(), dem::Vec3::Zero());
-    ros_t0_ = clock_ns_ * 1e-9;
+    ros_t0_ns_ = clock_ns_;
   }
   resumed_from_ = ckpt + " (t = " + std::to_string(dem_t0_) + " s)";
   ROS_INFO("dem_soil: resumed from %s", resumed_from_.c_str());

@@ -53,7 +53,8 @@ void DemSoilNode::startSeeding() {
            seed_crop_.c_str(), seed_xr_, seeding_dt_);
 }
 
-bool DemSoilNode::seedingTick(double t_next) {
+bool DemSoilNode::seedingTick(int64_t next_ns) {
+  const double t_next = next_ns * 1e-9;
   flushProfiles();
   const double length = run_->config().bed.length;
   std::vector<SeedDrop> later;
@@ -73,7 +74,7 @@ bool DemSoilNode::seedingTick(double t_next) {
     last_drop_t_ = run_->sim().time();
   }
   drops_.swap(later);
-  stepDemTo(t_next);
+  stepDemTo(next_ns);
   const dem::Simulation& sim = run_->sim();
   const double settle = run_->config().seeding->settle_s;
   // Done when the row has left the bin and its seeds have settled (soil still landing may

@@ -4,6 +4,9 @@
   check_dem_soil_bag.py run BAG OUT_DIR SPEED RPM   the recorded topics and the report
   check_dem_soil_bag.py restart FULL_DIR CUT_DIR    a pass stopped and resumed from its checkpoint
   check_dem_soil_bag.py replay FULL_DIR REPORT_DIR  replay_field_trial.launch on the run's bag
+  check_dem_soil_bag.py repeat FULL_BAG LATE_BAG SETTLE
+                                                    a run whose tractor stood SETTLE s first
+                                                    gives the same pass, bit for bit
 
 Every soil/* topic must have arrived with finite values; seedbed/quality (seedbed_quality_node
 on soil/profile and soil/straw) must give the report's flatness and straw cleaning rate, and
@@ -160,6 +163,38 @@ def check_replay(full, report):
     print(f"replay ok: straw cleaning {rep['straw_cleaning_rate_percent']:.2f} %, flatness {rep['flatness_mm']:.3f} mm")
 
 
+def tool_series(bag):
+    with rosbag.Bag(bag) as b:
+        power = [(m.header.stamp.to_sec(), m.power_w, m.axis_torque_nm)
+                 for _, m, _ in b.read_messages(topics=["/soil/tool_power"])]
+        wrench = [(m.wrench.force.x, m.wrench.force.y, m.wrench.force.z, m.wrench.torque.z)
+                  for _, m, _ in b.read_messages(topics=["/soil/tool_wrench"])]
+    return power, wrench
+
+
+def check_repeat(full_bag, late_bag, settle):
+    # The pass starts when the rotor travels, with the blades at their start phase, and the
+    # poses are snapped and timed from the pass's first tick: the tractor standing first
+    # (the clock, the blade joint angle and the stamps all later) changes nothing.
+    (pa, wa), (pb, wb) = tool_series(full_bag), tool_series(late_bag)
+    if len(pb) < 3 or len(pb) > len(pa) or len(wb) != len(pb):
+        fail(f"the late run has {len(pb)} tool_power and {len(wb)} tool_wrench messages, the full run {len(pa)}")
+    if not any(abs(b[1]) > 0.0 for b in pb):
+        fail("the late run's rotor met no soil before its stop: nothing to compare")
+    shift = pb[0][0] - pa[0][0]
+    if shift < settle - 1e-6:
+        fail(f"the late run's pass began {shift} s after the full run's, but its tractor stood {settle} s")
+    for k, (a, b) in enumerate(zip(pa, pb)):
+        if abs((b[0] - a[0]) - shift) > 1e-6:
+            fail(f"tool_power {k}: stamp {b[0]} s in the late run, {a[0]} + {shift} s expected")
+        if a[1:] != b[1:]:
+            fail(f"tool_power {k} (t = {a[0] - pa[0][0]:.3f} s into the pass): power, torque {b[1:]} "
+                 f"in the late run, {a[1:]} in the full run")
+        if wa[k] != wb[k]:
+            fail(f"tool_wrench {k}: {wb[k]} in the late run, {wa[k]} in the full run")
+    print(f"repeat ok: {len(pb)} tool samples identical with the tractor setting off {shift:.2f} s later")
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -170,6 +205,8 @@ def main():
         check_restart(sys.argv[2], sys.argv[3])
     elif mode == "replay":
         check_replay(sys.argv[2], sys.argv[3])
+    elif mode == "repeat" and len(sys.argv) == 5:
+        check_repeat(sys.argv[2], sys.argv[3], float(sys.argv[4]))
     else:
         sys.exit(__doc__)
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest: sim_vrt_soil_bin.launch end to end on the tiny bin (topics and report against the
-# engine's counts), a pass stopped at a checkpoint and resumed, and the run's bag replayed
+# engine's counts), a pass that started later (its tractor standing first) the same bit for
+# bit up to where it was stopped at a checkpoint, that pass resumed, and the run's bag replayed
 # by replay_field_trial.launch. Each part is checked by check_dem_soil_bag.py. Then
 # sim_plant_soil_bin.launch on a tiny PLANT bin: the clearing rotor, then row 1 seeding the
 # band on the same run (check_dem_seeding.py).
@@ -21,7 +22,9 @@ soil_bin() {  # log_name output_dir [launch args]
 soil_bin full "$work/full" record:="$work/full.bag" speed:=1.09 rotor_rpm:=281.5
 $check run "$work/full.bag" "$work/full" 1.09 281.5
 
-soil_bin cut "$work/cut" stop_after:=0.12
+# The stopped run's tractor stands 0.5 s first: its pass up to the stop must be the full one's.
+soil_bin cut "$work/cut" stop_after:=0.12 drive_settle:=0.5 record:="$work/cut.bag" speed:=1.09 rotor_rpm:=281.5
+$check repeat "$work/full.bag" "$work/cut.bag" 0.5
 [ -f "$work/cut/node.ckpt" ] || { echo "no checkpoint after stop_after"; exit 1; }
 [ ! -f "$work/cut/summary.json" ] || { echo "a stopped pass wrote a report"; exit 1; }
 soil_bin resumed "$work/cut" resume:=true

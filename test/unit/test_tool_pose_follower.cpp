@@ -92,3 +92,49 @@ TEST(ToolPoseFollower, BadSamples) {
     EXPECT_NE(std::string(e.what()).find("0.500000 s"), std::string::npos) << e.what();
   }
 }
+
+// spinAbout: a rotor frame tilted 8 deg about x (the hitch's pitch) and then spun 0.7 rad
+// about its own axis; the spin part is exactly the 0.7 rad, the rest turns the axis away.
+TEST(SpinAbout, SplitsTheSpinFromTheTilt) {
+  const Vec3 axis = Vec3::UnitZ();
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(8.0 * M_PI / 180.0, Vec3::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.7, axis).toRotationMatrix();
+  const Eigen::Matrix3d got = dem::spinAbout(tilt * spin, axis);
+  EXPECT_NEAR((got - spin).norm(), 0.0, 1e-12);
+  // The swing left over keeps the tilt: it turns z as the tilt does.
+  const Eigen::Matrix3d swing = tilt * spin * got.transpose();
+  EXPECT_NEAR((swing * axis - tilt * axis).norm(), 0.0, 1e-12);
+  // A pure spin about a slanted axis, and a negative one.
+  const Vec3 a = Vec3(0.0, 1.0, 1.0).normalized();
+  const Eigen::Matrix3d back = Eigen::AngleAxisd(-2.5, a).toRotationMatrix();
+  EXPECT_NEAR((dem::spinAbout(back, a) - back).norm(), 0.0, 1e-12);
+  // A rotation that only swings has no spin.
+  EXPECT_NEAR((dem::spinAbout(tilt, axis) - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+  // Half a turn about x flips z: no spin part, the identity.
+  const Eigen::Matrix3d flip = Eigen::AngleAxisd(M_PI, Vec3::UnitX()).toRotationMatrix();
+  EXPECT_NEAR((dem::spinAbout(flip, axis) - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+}
+
+// quantisedPose: the same blade pose reached through different rounding (a joint angle taken
+// at t = 8.4 s and turned back, against the angle itself) snaps to the same bits, and the
+// snapped pose stays within the grid of the exact one and a proper rotation.
+TEST(QuantisedPose, SnapsRoundingAwayAndStaysClose) {
+  const double omega = 281.5 * M_PI / 30.0, t = 8.4, phase = 0.3;
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = Eigen::Isometry3d::Identity();
+  a.linear() = Eigen::AngleAxisd(phase, Vec3::UnitZ()).toRotationMatrix();
+  b.linear() = Eigen::AngleAxisd(omega * t + phase, Vec3::UnitZ()).toRotationMatrix() *
+               Eigen::AngleAxisd(-omega * t, Vec3::UnitZ()).toRotationMatrix();
+  a.translation() = Vec3(0.1234567891234, 0.13, 0.2498);
+  b.translation() = Vec3(1.09 * t - (1.09 * t - 0.1234567891234), 0.13, 0.2498);
+  ASSERT_GT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 0.0);  // they differ by rounding
+  const Eigen::Isometry3d qa = dem::quantisedPose(a), qb = dem::quantisedPose(b);
+  EXPECT_EQ(qa.matrix(), qb.matrix());
+  EXPECT_LE((qa.translation() - a.translation()).cwiseAbs().maxCoeff(), 0.5 * dem::kPoseGridM + 1e-17);
+  EXPECT_NEAR(Eigen::AngleAxisd(qa.linear() * a.linear().transpose()).angle(), 0.0, 4 * dem::kQuatGrid);
+  EXPECT_NEAR((qa.linear() * qa.linear().transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(qa.linear().determinant(), 1.0, 1e-15);
+  // q and -q are one rotation: the sign is fixed before snapping.
+  Eigen::Isometry3d c = a;
+  c.linear() = Eigen::Quaterniond(-Eigen::Quaterniond(a.linear()).coeffs()).toRotationMatrix();
+  EXPECT_EQ(dem::quantisedPose(c).linear(), qa.linear());
+}

@@ -36,5 +36,22 @@ class ToolPoseFollower {
   Vec3 linear_ = Vec3::Zero(), angular_ = Vec3::Zero();
 };
 
+/// The part of the rotation r that turns about the unit axis (the "twist" of the swing-twist
+/// split): r = swing * spinAbout(r, axis), with the swing turning axis away and not about it.
+/// The rotor's spin phase in a sampled pose, whatever the tilt of its frame. Identity where
+/// r turns the axis by half a revolution (no spin part is defined).
+Eigen::Matrix3d spinAbout(const Eigen::Matrix3d& r, const Vec3& axis);
+
+/// The pose on a fixed grid: the position to kPoseGridM, the unit quaternion (w >= 0) to
+/// kQuatGrid per component, normalised again. Poses sampled from tf carry rounding that
+/// depends on the absolute clock and odom values (ω t for a blade joint at t = 8 s rounds
+/// differently from t = 1 s); the DEM amplifies such 1e-16 differences into different passes,
+/// so the samples are snapped first and a pass repeats whatever clock it started at.
+/// The grid is far below anything physical (10 nm; 2e-8 rad, 5 nm at a 0.25 m blade tip)
+/// and coarse enough that tf rounding (~1e-14) rarely straddles a grid line.
+Eigen::Isometry3d quantisedPose(const Eigen::Isometry3d& pose);
+constexpr double kPoseGridM = 1e-8;
+constexpr double kQuatGrid = 1e-8;
+
 }  // namespace dem
 }  // namespace agri_machine_stack

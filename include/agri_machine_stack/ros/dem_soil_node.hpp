@@ -43,7 +43,7 @@ class DemSoilNode {
   /// The rotor's pose in the bin at the current clock, from tf; false while it is not there.
   bool sampleRotor();
   void placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time& t);
-  void stepDemTo(double ros_t);
+  void stepDemTo(int64_t clock_ns);
   void publishClock();
   void publishLive(const ros::Time& stamp);
   void finishPass();
@@ -54,7 +54,7 @@ class DemSoilNode {
   void startSeeding();
   /// Drops the stored seeds whose landing time has come, moves the DEM to t_next; true when
   /// the seeding is over (the row has passed the bin and the seeds have settled).
-  bool seedingTick(double t_next);
+  bool seedingTick(int64_t next_ns);
   void finishSeeding();
   void saveNodeCheckpoint(const std::string& why);
   bool loadNodeCheckpoint();
@@ -84,8 +84,11 @@ class DemSoilNode {
   Phase phase_ = Phase::kPass;
   bool bin_placed_ = false;
   Eigen::Isometry3d bin_from_odom_ = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d phase_fix_ = Eigen::Matrix3d::Identity();  ///< rotor-frame turn kept on resume
-  double ros_t0_ = 0.0;     ///< clock (s) at which the DEM was at dem_t0_
+  Eigen::Matrix3d phase_fix_ = Eigen::Matrix3d::Identity();  ///< rotor-frame turn: the start phase, or the checkpoint's on resume
+  int64_t ros_t0_ns_ = 0;  ///< clock (ns) at which the DEM was at dem_t0_
+  /// Seconds of clock since ros_t0_ns_, from the integer clock: the follower and the DEM see
+  /// the same times whatever clock value the pass started at.
+  double sincePassClock(int64_t ns) const { return static_cast<double>(ns - ros_t0_ns_) * 1e-9; }
   double dem_t0_ = 0.0;
   double land_until_ = 0.0, linger_until_ = 0.0, next_ckpt_ = 0.0;
   std::chrono::steady_clock::time_point waiting_since_, wall0_;
@@ -96,7 +99,7 @@ class DemSoilNode {
   std::string resumed_from_;
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
-  std::optional<std::pair<double, Eigen::Isometry3d>> first_sample_;  ///< (clock s, odom pose)
+  std::optional<std::pair<int64_t, Eigen::Isometry3d>> first_sample_;  ///< (clock ns, odom pose)
   bool was_moving_ = false;  ///< the rotor moved between the last two samples before the pass
   static constexpr double kStillM = 1e-6;  ///< m between samples below which the tool stands
   nlohmann::json summary_;  ///< the report (summary.json), the seeding added when it ends
