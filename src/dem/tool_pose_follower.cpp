@@ -9,12 +9,13 @@ namespace agri_machine_stack {
 namespace dem {
 
 void ToolPoseFollower::add(double t, const Eigen::Isometry3d& pose) {
-  if (!std::isfinite(t) || !pose.matrix().allFinite()) throw DemError("tool pose sample: a non-finite time or pose");
+  if (!std::isfinite(t) || !pose.matrix().allFinite())
+    throw DemError("tool pose sample: a non-finite time or pose");
   if (count_ > 0) {
     const double dt = t - t_;
     if (!(dt > 0)) {
-      throw DemError("tool pose sample at t = " + std::to_string(t) + " s is not after the previous one (" +
-                     std::to_string(t_) + " s)");
+      throw DemError("tool pose sample at t = " + std::to_string(t) +
+                     " s is not after the previous one (" + std::to_string(t_) + " s)");
     }
     linear_ = (pose.translation() - pose_.translation()) / dt;
     const Eigen::AngleAxisd turn(pose.linear() * pose_.linear().transpose());
@@ -32,7 +33,8 @@ Eigen::Isometry3d ToolPoseFollower::poseAt(double t) const {
   const double h = t - t_prev_;
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   const double w = angular_.norm();
-  p.linear() = (w > 0 ? Eigen::AngleAxisd(w * h, angular_ / w).toRotationMatrix() : Eigen::Matrix3d::Identity()) *
+  p.linear() = (w > 0 ? Eigen::AngleAxisd(w * h, angular_ / w).toRotationMatrix()
+                      : Eigen::Matrix3d::Identity()) *
                prev_.linear();
   p.translation() = prev_.translation() + linear_ * h;
   return p;

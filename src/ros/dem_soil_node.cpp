@@ -35,7 +35,9 @@ nlohmann::json poseJson(const Eigen::Isometry3d& p) {
 DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), diag_(nh, pnh) {
   ParamReader p(pnh);
   const std::string scenario = p.text("scenario", "");
-  if (scenario.empty()) throw ParamError(p.fullName("scenario") + ": required (a soil-bin scenario, config/dem/*_node.yaml)");
+  if (scenario.empty())
+    throw ParamError(p.fullName("scenario") +
+                     ": required (a soil-bin scenario, config/dem/*_node.yaml)");
   const std::string desc = p.text("implement_description", "implement/robot_description");
   rotor_link_ = p.text("rotor_link", "rotor_1");
   odom_frame_ = p.text("odom_frame", "odom");
@@ -61,16 +63,19 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
     throw ParamError(p.fullName("scenario") + ": " + e.what());
   }
   if (seed_row_ > 0 && !cfg.seeding) {
-    throw ParamError(p.fullName("seed_row") + " = " + std::to_string(seed_row_) + ": the scenario " + scenario +
+    throw ParamError(p.fullName("seed_row") + " = " + std::to_string(seed_row_) +
+                     ": the scenario " + scenario +
                      " has no seeding section (seed diameter and density) to drop the seeds with");
   }
   // Blade shapes, tip radius and phases from the implement URDF (package:// meshes resolve
   // against mesh_root, by default two folders above the scenario: <package>/config/dem/).
-  cfg.urdf_rotor = dem::SoilBinConfig::UrdfRotor{urdfParam(nh, desc), nh.resolveName(desc), rotor_link_,
-                                                 p.text("mesh_root", cfg.folder + "/../..")};
+  cfg.urdf_rotor =
+      dem::SoilBinConfig::UrdfRotor{urdfParam(nh, desc), nh.resolveName(desc), rotor_link_,
+                                    p.text("mesh_root", cfg.folder + "/../..")};
   if (dir_.empty()) dir_ = cfg.dir;
   cfg.dir = dir_;
-  if (std::system(("mkdir -p '" + dir_ + "'").c_str()) != 0) throw ParamError(p.fullName("output_dir") + ": cannot create " + dir_);
+  if (std::system(("mkdir -p '" + dir_ + "'").c_str()) != 0)
+    throw ParamError(p.fullName("output_dir") + ": cannot create " + dir_);
   wall0_ = std::chrono::steady_clock::now();
   try {
     run_ = std::make_unique<dem::SoilBinRun>(cfg);
@@ -79,16 +84,19 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
   }
   bool sim_time = false;
   if (!ros::param::get("/use_sim_time", sim_time) || !sim_time) {
-    throw ParamError("/use_sim_time must be true: dem_soil_node owns /clock (sim_vrt_soil_bin.launch sets it)");
+    throw ParamError(
+        "/use_sim_time must be true: dem_soil_node owns /clock (sim_vrt_soil_bin.launch sets it)");
   }
   run_->prepare();
   run_->writeBefore(dir_);
   dem_t0_ = run_->passStart();
   if (resume_ && !loadNodeCheckpoint()) {
-    ROS_WARN("dem_soil: resume is set but %s/node.ckpt does not exist; starting a new pass", dir_.c_str());
+    ROS_WARN("dem_soil: resume is set but %s/node.ckpt does not exist; starting a new pass",
+             dir_.c_str());
   }
   const size_t n = run_->sim().particles().size();
-  marker_every_ = markers > 0 ? std::max<size_t>(1, static_cast<size_t>(std::ceil(n / markers))) : 0;
+  marker_every_ =
+      markers > 0 ? std::max<size_t>(1, static_cast<size_t>(std::ceil(n / markers))) : 0;
   next_ckpt_ = run_->sim().time() + checkpoint_every_;
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -103,15 +111,16 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
   diag_.setHardwareID("dem_soil_bin");
   diag_.add("soil bin", this, &DemSoilNode::diagnose);
-  ROS_INFO("dem_soil: %zu particles settled; the pass follows %s in tf (clock step %.3f s)", n, rotor_link_.c_str(),
-           step_ns_ * 1e-9);
+  ROS_INFO("dem_soil: %zu particles settled; the pass follows %s in tf (clock step %.3f s)", n,
+           rotor_link_.c_str(), step_ns_ * 1e-9);
   publishClock();
   waiting_since_ = std::chrono::steady_clock::now();
   timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / wall_rate), &DemSoilNode::onTick, this);
 }
 
 DemSoilNode::~DemSoilNode() {
-  if (run_ && (phase_ == Phase::kPass || phase_ == Phase::kLanding) && follower_.ready()) saveNodeCheckpoint("shutdown");
+  if (run_ && (phase_ == Phase::kPass || phase_ == Phase::kLanding) && follower_.ready())
+    saveNodeCheckpoint("shutdown");
 }
 
 ros::Time DemSoilNode::clockTime() const {
@@ -132,17 +141,19 @@ void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time&
   // lands at (tool.start_x, tool.y) and the odom ground z = 0 at the bin's mean surface.
   double yaw = 0.0;
   try {
-    const Eigen::Isometry3d oi = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, implement_frame_, t));
+    const Eigen::Isometry3d oi =
+        tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, implement_frame_, t));
     yaw = std::atan2(oi.linear()(1, 0), oi.linear()(0, 0));
   } catch (const tf2::TransformException& e) {
-    ROS_WARN("dem_soil: no %s -> %s at the first sample (%s); the bin is laid along %s x", odom_frame_.c_str(),
-             implement_frame_.c_str(), e.what(), odom_frame_.c_str());
+    ROS_WARN("dem_soil: no %s -> %s at the first sample (%s); the bin is laid along %s x",
+             odom_frame_.c_str(), implement_frame_.c_str(), e.what(), odom_frame_.c_str());
   }
   const Eigen::Isometry3d turn(Eigen::AngleAxisd(-yaw, dem::Vec3::UnitZ()));
   const dem::Vec3 q = turn * odom_rotor.translation();
   dem::Vec3 target(run_->rotor().x0, run_->rotor().y, 0.0);
   if (resume_pose_) target = resume_pose_->translation();
-  bin_from_odom_ = Eigen::Translation3d(target.x() - q.x(), target.y() - q.y(), run_->meanSurface()) * turn;
+  bin_from_odom_ =
+      Eigen::Translation3d(target.x() - q.x(), target.y() - q.y(), run_->meanSurface()) * turn;
   if (resume_pose_) {
     // The restarted kinematics turn the rotor from their own start: a constant turn in the
     // rotor frame brings the blades back to where the checkpoint left them.
@@ -153,8 +164,9 @@ void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time&
     // the driver came up, must not choose where the first blade enters the soil. Only the
     // spin about the rotor axis is taken out; the tilt stays as tf gives it.
     const dem::BinRotor& rotor = run_->rotor();
-    phase_fix_ = dem::spinAbout((bin_from_odom_ * odom_rotor).linear().transpose() * rotor.mesh->pose().linear(),
-                                rotor.axis);
+    phase_fix_ = dem::spinAbout(
+        (bin_from_odom_ * odom_rotor).linear().transpose() * rotor.mesh->pose().linear(),
+        rotor.axis);
   }
   geometry_msgs::TransformStamped tf = tf2::eigenToTransform(bin_from_odom_.inverse());
   tf.header.stamp = t;
@@ -167,7 +179,8 @@ void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time&
 bool DemSoilNode::sampleRotor() {
   const ros::Time t = clockTime();
   if (!tf_buffer_.canTransform(odom_frame_, rotor_link_, t)) return false;
-  const Eigen::Isometry3d odom_rotor = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, rotor_link_, t));
+  const Eigen::Isometry3d odom_rotor =
+      tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, rotor_link_, t));
   auto inBin = [&](const Eigen::Isometry3d& o) {
     Eigen::Isometry3d pose = bin_from_odom_ * o;
     pose.linear() = pose.linear() * phase_fix_;
@@ -180,13 +193,16 @@ bool DemSoilNode::sampleRotor() {
     // the twist, and the DEM starts (or continues) with the rotor exactly at its start (or
     // checkpoint) pose.
     const bool moved =
-        first_sample_ && (odom_rotor.translation() - first_sample_->second.translation()).norm() > kStillM;
+        first_sample_ &&
+        (odom_rotor.translation() - first_sample_->second.translation()).norm() > kStillM;
     const bool steady = moved && was_moving_;
     was_moving_ = moved;
     if (!steady) {
       if (first_sample_ && !moved) {
-        ROS_INFO_THROTTLE(5.0, "dem_soil: %s stands still at t = %.3f s; the pass starts when it moves (cmd_vel?)",
-                          rotor_link_.c_str(), t.toSec());
+        ROS_INFO_THROTTLE(
+            5.0,
+            "dem_soil: %s stands still at t = %.3f s; the pass starts when it moves (cmd_vel?)",
+            rotor_link_.c_str(), t.toSec());
       }
       first_sample_ = std::make_pair(static_cast<int64_t>(t.toNSec()), odom_rotor);
       return true;
@@ -196,8 +212,9 @@ bool DemSoilNode::sampleRotor() {
     follower_.add(sincePassClock(first_sample_->first), inBin(first_sample_->second));
   }
   follower_.add(sincePassClock(static_cast<int64_t>(t.toNSec())), inBin(odom_rotor));
-  ROS_DEBUG("dem_soil: rotor at %.4f %.4f %.4f m, v = %.3f m/s, w = %.3f rad/s", follower_.lastPose().translation().x(),
-            follower_.lastPose().translation().y(), follower_.lastPose().translation().z(), follower_.linear().x(),
+  ROS_DEBUG("dem_soil: rotor at %.4f %.4f %.4f m, v = %.3f m/s, w = %.3f rad/s",
+            follower_.lastPose().translation().x(), follower_.lastPose().translation().y(),
+            follower_.lastPose().translation().z(), follower_.linear().x(),
             follower_.angular().z());
   return true;
 }
@@ -273,9 +290,11 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
     if (!sampleRotor()) {
       if (secondsSince(last_clock_sent_) > 0.2) publishClock();  // for nodes that started late
       if (secondsSince(waiting_since_) > tf_timeout_) {
-        ROS_FATAL("dem_soil: no transform %s -> %s at t = %.3f s within %.1f s (tf_timeout): is "
-                  "tractor_kinematics_node running on /use_sim_time with the implement's robot_state_publisher?",
-                  odom_frame_.c_str(), rotor_link_.c_str(), clockTime().toSec(), tf_timeout_);
+        ROS_FATAL(
+            "dem_soil: no transform %s -> %s at t = %.3f s within %.1f s (tf_timeout): is "
+            "tractor_kinematics_node running on /use_sim_time with the implement's "
+            "robot_state_publisher?",
+            odom_frame_.c_str(), rotor_link_.c_str(), clockTime().toSec(), tf_timeout_);
         if (follower_.ready()) saveNodeCheckpoint("tf timeout");
         std::exit(1);
       }
@@ -291,7 +310,8 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
         rotor.lift();  // out of the soil: what was thrown lands before anything is measured
         phase_ = Phase::kLanding;
         land_until_ = run_->sim().time() + run_->config().land_s;
-        ROS_INFO("dem_soil: pass done at x = %.3f m of the bin; landing %.2f s", x, run_->config().land_s);
+        ROS_INFO("dem_soil: pass done at x = %.3f m of the bin; landing %.2f s", x,
+                 run_->config().land_s);
       }
       if (chunks_ % publish_every_ == 0) publishLive(clockTime());
       if (stop_after_ > 0 && run_->sim().time() - run_->passStart() >= stop_after_) {
@@ -328,8 +348,8 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
   } else {
     return;
   }
-  if (checkpoint_every_ > 0 && (phase_ == Phase::kPass || phase_ == Phase::kLanding) && follower_.ready() &&
-      run_->sim().time() >= next_ckpt_) {
+  if (checkpoint_every_ > 0 && (phase_ == Phase::kPass || phase_ == Phase::kLanding) &&
+      follower_.ready() && run_->sim().time() >= next_ckpt_) {
     saveNodeCheckpoint("periodic");
     next_ckpt_ += checkpoint_every_;
   }
@@ -358,10 +378,12 @@ void DemSoilNode::finishPass() {
   cloud_pub_.publish(toSurfaceCloud(res.surface, stamp, bin_frame_));
   heightmap_pub_.publish(toHeightmapMsg(res.surface, stamp, bin_frame_));
   for (size_t k = 0; k < res.profiles.size(); ++k) {
-    pending_profiles_.push_back(toProfileCloud(res.profile_x[k], res.profile_y[k], res.profiles[k], stamp, bin_frame_));
+    pending_profiles_.push_back(
+        toProfileCloud(res.profile_x[k], res.profile_y[k], res.profiles[k], stamp, bin_frame_));
   }
   straw_pub_.publish(toStrawCounts(run_->strawBefore(), res.straw_after, stamp, bin_frame_));
-  const double breakage = res.clod_d.empty() ? 0.0 : quality::soilBreakageRate(res.clod_d, res.clod_m);
+  const double breakage =
+      res.clod_d.empty() ? 0.0 : quality::soilBreakageRate(res.clod_d, res.clod_m);
   clods_pub_.publish(toClodSizes(res.clod_d, res.clod_m, breakage, stamp, bin_frame_));
   nlohmann::json& j = summary_;
   j = run_->summary(res);
@@ -375,11 +397,12 @@ void DemSoilNode::finishPass() {
   j["rotor_rpm"] = samples_ ? omega_sum_ / samples_ * 30.0 / M_PI : 0.0;
   j["clock_step_s"] = step_ns_ * 1e-9;
   j["profiles_published"] = res.profiles.size();
-  j["resumed_from"] = resumed_from_.empty() ? nlohmann::json(nullptr) : nlohmann::json(resumed_from_);
+  j["resumed_from"] =
+      resumed_from_.empty() ? nlohmann::json(nullptr) : nlohmann::json(resumed_from_);
   std::ofstream(dir_ + "/summary.json") << j.dump(2) << "\n";
   ROS_INFO("dem_soil: straw cleaning %s %%, flatness %.2f mm over %d lines, %.0f W",
-           res.cleaning_percent ? std::to_string(*res.cleaning_percent).c_str() : "(no straw)", res.flatness_mm,
-           res.flatness_lines, j["mean_power_w"].get<double>());
+           res.cleaning_percent ? std::to_string(*res.cleaning_percent).c_str() : "(no straw)",
+           res.flatness_mm, res.flatness_lines, j["mean_power_w"].get<double>());
   linger_until_ = (clock_ns_ + step_ns_) * 1e-9 + linger_;
 }
 
@@ -392,11 +415,20 @@ void DemSoilNode::saveNodeCheckpoint(const std::string& why) {
   j["land_until_s"] = land_until_;
   j["rotor_pose_in_bin"] = poseJson(run_->rotor().mesh->pose());
   j["rotor_linear_mps"] = {follower_.linear().x(), follower_.linear().y(), follower_.linear().z()};
-  j["rotor_angular_radps"] = {follower_.angular().x(), follower_.angular().y(), follower_.angular().z()};
-  j["sums"] = {torque_sum_, power_sum_, speed_sum_, omega_sum_, static_cast<double>(samples_),
-               static_cast<double>(speed_samples_), force_sum_.x(), force_sum_.y(), force_sum_.z()};
+  j["rotor_angular_radps"] = {follower_.angular().x(), follower_.angular().y(),
+                              follower_.angular().z()};
+  j["sums"] = {torque_sum_,
+               power_sum_,
+               speed_sum_,
+               omega_sum_,
+               static_cast<double>(samples_),
+               static_cast<double>(speed_samples_),
+               force_sum_.x(),
+               force_sum_.y(),
+               force_sum_.z()};
   std::ofstream(dir_ + "/node_state.json") << j.dump(2) << "\n";
-  ROS_INFO("dem_soil: checkpoint (%s) at DEM t = %.4f s in %s/node.ckpt", why.c_str(), run_->sim().time(), dir_.c_str());
+  ROS_INFO("dem_soil: checkpoint (%s) at DEM t = %.4f s in %s/node.ckpt", why.c_str(),
+           run_->sim().time(), dir_.c_str());
 }
 
 bool DemSoilNode::loadNodeCheckpoint() {
@@ -416,7 +448,8 @@ bool DemSoilNode::loadNodeCheckpoint() {
     omega_sum_ = s.at(3).get<double>();
     samples_ = static_cast<long>(s.at(4).get<double>());
     speed_samples_ = static_cast<long>(s.at(5).get<double>());
-    if (s.size() >= 9) force_sum_ = dem::Vec3(s.at(6).get<double>(), s.at(7).get<double>(), s.at(8).get<double>());
+    if (s.size() >= 9)
+      force_sum_ = dem::Vec3(s.at(6).get<double>(), s.at(7).get<double>(), s.at(8).get<double>());
     land_until_ = j.at("land_until_s").get<double>();
     if (j.at("phase").get<std::string>() == "landing") phase_ = Phase::kLanding;
   } catch (const nlohmann::json::exception& e) {
@@ -439,7 +472,8 @@ void DemSoilNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   const char* names[] = {"pass", "landing", "seeding", "linger", "done"};
   const double waited = secondsSince(waiting_since_);
   if (waited > 1.0) {
-    stat.summaryf(DiagnosticStatus::WARN, "waiting %.1f s for %s in tf", waited, rotor_link_.c_str());
+    stat.summaryf(DiagnosticStatus::WARN, "waiting %.1f s for %s in tf", waited,
+                  rotor_link_.c_str());
   } else {
     stat.summaryf(DiagnosticStatus::OK, "%s", names[static_cast<int>(phase_)]);
   }

@@ -53,7 +53,7 @@ TEST(ToolPoseFollower, NoJumpWhenTheSpeedChanges) {
   f.add(1.02, at(1.02, 0.0));
   EXPECT_NEAR(f.poseAt(1.02).translation().x(), 0.0, 1e-12);
   f.add(1.04, at(1.04, 0.0218));
-  EXPECT_NEAR(f.poseAt(1.02).translation().x(), 0.0, 1e-12);   // where the last step ended
+  EXPECT_NEAR(f.poseAt(1.02).translation().x(), 0.0, 1e-12);  // where the last step ended
   EXPECT_NEAR(f.poseAt(1.03).translation().x(), 0.0109, 1e-12);
   EXPECT_NEAR(f.poseAt(1.04).translation().x(), 0.0218, 1e-12);
   EXPECT_NEAR(f.linear().x(), 1.09, 1e-9);
@@ -81,8 +81,8 @@ TEST(ToolPoseFollower, BadSamples) {
   dem::ToolPoseFollower f;
   EXPECT_THROW(f.poseAt(0.0), dem::DemError);  // no twist yet
   f.add(1.0, rotorAt(1.0));
-  EXPECT_THROW(f.add(1.0, rotorAt(1.0)), dem::DemError);   // not later
-  EXPECT_THROW(f.add(0.98, rotorAt(0.98)), dem::DemError); // earlier
+  EXPECT_THROW(f.add(1.0, rotorAt(1.0)), dem::DemError);    // not later
+  EXPECT_THROW(f.add(0.98, rotorAt(0.98)), dem::DemError);  // earlier
   Eigen::Isometry3d bad = rotorAt(1.02);
   bad.translation().x() = std::nan("");
   EXPECT_THROW(f.add(1.02, bad), dem::DemError);
@@ -97,7 +97,8 @@ TEST(ToolPoseFollower, BadSamples) {
 // about its own axis; the spin part is exactly the 0.7 rad, the rest turns the axis away.
 TEST(SpinAbout, SplitsTheSpinFromTheTilt) {
   const Vec3 axis = Vec3::UnitZ();
-  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(8.0 * M_PI / 180.0, Vec3::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d tilt =
+      Eigen::AngleAxisd(8.0 * M_PI / 180.0, Vec3::UnitX()).toRotationMatrix();
   const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.7, axis).toRotationMatrix();
   const Eigen::Matrix3d got = dem::spinAbout(tilt * spin, axis);
   EXPECT_NEAR((got - spin).norm(), 0.0, 1e-12);
@@ -129,9 +130,12 @@ TEST(QuantisedPose, SnapsRoundingAwayAndStaysClose) {
   ASSERT_GT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), 0.0);  // they differ by rounding
   const Eigen::Isometry3d qa = dem::quantisedPose(a), qb = dem::quantisedPose(b);
   EXPECT_EQ(qa.matrix(), qb.matrix());
-  EXPECT_LE((qa.translation() - a.translation()).cwiseAbs().maxCoeff(), 0.5 * dem::kPoseGridM + 1e-17);
-  EXPECT_NEAR(Eigen::AngleAxisd(qa.linear() * a.linear().transpose()).angle(), 0.0, 4 * dem::kQuatGrid);
-  EXPECT_NEAR((qa.linear() * qa.linear().transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);
+  EXPECT_LE((qa.translation() - a.translation()).cwiseAbs().maxCoeff(),
+            0.5 * dem::kPoseGridM + 1e-17);
+  EXPECT_NEAR(Eigen::AngleAxisd(qa.linear() * a.linear().transpose()).angle(), 0.0,
+              4 * dem::kQuatGrid);
+  EXPECT_NEAR((qa.linear() * qa.linear().transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0,
+              1e-15);
   EXPECT_NEAR(qa.linear().determinant(), 1.0, 1e-15);
   // q and -q are one rotation: the sign is fixed before snapping.
   Eigen::Isometry3d c = a;

@@ -11,18 +11,18 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <chrono>
-#include <nlohmann/json.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
-#include <sensor_msgs/PointCloud2.h>
-#include <string>
 
 #include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/dem/soil_bin_run.hpp"
@@ -67,8 +67,8 @@ class DemSoilNode {
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  ros::Publisher clock_pub_, cloud_pub_, heightmap_pub_, profile_pub_, straw_pub_, wrench_pub_, power_pub_,
-      clods_pub_, marker_pub_;
+  ros::Publisher clock_pub_, cloud_pub_, heightmap_pub_, profile_pub_, straw_pub_, wrench_pub_,
+      power_pub_, clods_pub_, marker_pub_;
   ros::WallTimer timer_;
   diagnostic_updater::Updater diag_;
 
@@ -84,7 +84,8 @@ class DemSoilNode {
   Phase phase_ = Phase::kPass;
   bool bin_placed_ = false;
   Eigen::Isometry3d bin_from_odom_ = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d phase_fix_ = Eigen::Matrix3d::Identity();  ///< rotor-frame turn: the start phase, or the checkpoint's on resume
+  Eigen::Matrix3d phase_fix_ = Eigen::Matrix3d::Identity();  ///< rotor-frame turn: the start phase,
+                                                             ///< or the checkpoint's on resume
   int64_t ros_t0_ns_ = 0;  ///< clock (ns) at which the DEM was at dem_t0_
   /// Seconds of clock since ros_t0_ns_, from the integer clock: the follower and the DEM see
   /// the same times whatever clock value the pass started at.
