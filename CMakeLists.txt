@@ -103,7 +103,8 @@ add_library(ams_ros
   src/ros/field_trial_report_node.cpp
   src/ros/dem_ros_converter.cpp
   src/ros/dem_soil_node.cpp
-  src/ros/dem_soil_seeding.cpp)
+  src/ros/dem_soil_seeding.cpp
+  src/ros/dem_soil_checkpoint.cpp)
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ams_core ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)

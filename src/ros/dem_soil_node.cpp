@@ -22,14 +22,6 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-nlohmann::json poseJson(const Eigen::Isometry3d& p) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) j.push_back(p.matrix()(r, c));
-  }
-  return j;
-}
-
 }  // namespace
 
 DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), diag_(nh, pnh) {
@@ -87,13 +79,16 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
     throw ParamError(
         "/use_sim_time must be true: dem_soil_node owns /clock (sim_vrt_soil_bin.launch sets it)");
   }
-  run_->prepare();
-  run_->writeBefore(dir_);
-  dem_t0_ = run_->passStart();
-  if (resume_ && !loadNodeCheckpoint()) {
+  const bool resuming = resume_ && readNodeState();
+  if (resume_ && !resuming) {
     ROS_WARN("dem_soil: resume is set but %s/node.ckpt does not exist; starting a new pass",
              dir_.c_str());
   }
+  run_->prepare();
+  run_->writeBefore(dir_);
+  dem_t0_ = run_->passStart();
+  dem_resumed_at_ = dem_t0_;
+  if (resuming) restoreEngine();
   const size_t n = run_->sim().particles().size();
   marker_every_ =
       markers > 0 ? std::max<size_t>(1, static_cast<size_t>(std::ceil(n / markers))) : 0;
@@ -120,7 +115,7 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
 
 DemSoilNode::~DemSoilNode() {
   if (run_ && (phase_ == Phase::kPass || phase_ == Phase::kLanding) && follower_.ready())
-    saveNodeCheckpoint("shutdown");
+    saveNodeCheckpoint("shutdown", clock_ns_);
 }
 
 ros::Time DemSoilNode::clockTime() const {
@@ -150,14 +145,16 @@ void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time&
   }
   const Eigen::Isometry3d turn(Eigen::AngleAxisd(-yaw, dem::Vec3::UnitZ()));
   const dem::Vec3 q = turn * odom_rotor.translation();
-  dem::Vec3 target(run_->rotor().x0, run_->rotor().y, 0.0);
-  if (resume_pose_) target = resume_pose_->translation();
+  std::optional<Eigen::Isometry3d> resume_at;
+  if (resume_pose_) resume_at = resumeTarget();
+  const dem::Vec3 target = resume_at ? resume_at->translation()
+                                     : dem::Vec3(run_->rotor().x0, run_->rotor().y, 0.0);
   bin_from_odom_ =
       Eigen::Translation3d(target.x() - q.x(), target.y() - q.y(), run_->meanSurface()) * turn;
-  if (resume_pose_) {
+  if (resume_at) {
     // The restarted kinematics turn the rotor from their own start: a constant turn in the
-    // rotor frame brings the blades back to where the checkpoint left them.
-    phase_fix_ = (bin_from_odom_ * odom_rotor).linear().transpose() * resume_pose_->linear();
+    // rotor frame brings the blades to where the uninterrupted pass had them at this tick.
+    phase_fix_ = (bin_from_odom_ * odom_rotor).linear().transpose() * resume_at->linear();
   } else {
     // A new pass starts with the blades at the rotor's start phase (its joint zero, as `agri
     // dem run` starts them): the clock at which the tractor sets off, which depends on when
@@ -181,17 +178,24 @@ bool DemSoilNode::sampleRotor() {
   if (!tf_buffer_.canTransform(odom_frame_, rotor_link_, t)) return false;
   const Eigen::Isometry3d odom_rotor =
       tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, rotor_link_, t));
-  auto inBin = [&](const Eigen::Isometry3d& o) {
+  auto inBin = [&](const Eigen::Isometry3d& o) {  // before snapping
     Eigen::Isometry3d pose = bin_from_odom_ * o;
     pose.linear() = pose.linear() * phase_fix_;
-    return dem::quantisedPose(pose);
+    return pose;
   };
+  auto addSample = [&](int64_t pass_ns, const Eigen::Isometry3d& raw) {
+    raw_samples_.emplace_back(pass_ns, raw);
+    if (raw_samples_.size() > 2) raw_samples_.erase(raw_samples_.begin());
+    follower_.add(passSeconds(pass_ns), dem::quantisedPose(raw));
+  };
+  const int64_t t_ns = static_cast<int64_t>(t.toNSec());
   if (!bin_placed_) {
     // The pass starts once the tool travels: the tractor stands until the driver's first
     // cmd_vel arrives, and that wait (wall-time dependent) must not count as pass time.
     // The bin is laid at the second of two samples that both moved; the first of them gives
-    // the twist, and the DEM starts (or continues) with the rotor exactly at its start (or
-    // checkpoint) pose.
+    // the twist, and the DEM starts with the rotor exactly at its start pose. On resume
+    // this sample is the checkpoint's next tick, the rotor where the uninterrupted pass had
+    // it then, and the checkpoint's last sample gives the twist.
     const bool moved =
         first_sample_ &&
         (odom_rotor.translation() - first_sample_->second.translation()).norm() > kStillM;
@@ -204,14 +208,21 @@ bool DemSoilNode::sampleRotor() {
             "dem_soil: %s stands still at t = %.3f s; the pass starts when it moves (cmd_vel?)",
             rotor_link_.c_str(), t.toSec());
       }
-      first_sample_ = std::make_pair(static_cast<int64_t>(t.toNSec()), odom_rotor);
+      first_sample_ = std::make_pair(t_ns, odom_rotor);
       return true;
     }
     placeBin(odom_rotor, t);
-    ros_t0_ns_ = static_cast<int64_t>(t.toNSec());
-    follower_.add(sincePassClock(first_sample_->first), inBin(first_sample_->second));
+    if (resume_pose_) {
+      ros_t0_ns_ = t_ns - resume_next_tick_ns_;
+      const auto last = raw_samples_.back();
+      raw_samples_.clear();
+      addSample(last.first, last.second);
+    } else {
+      ros_t0_ns_ = t_ns;
+      addSample(first_sample_->first - ros_t0_ns_, inBin(first_sample_->second));
+    }
   }
-  follower_.add(sincePassClock(static_cast<int64_t>(t.toNSec())), inBin(odom_rotor));
+  addSample(t_ns - ros_t0_ns_, inBin(odom_rotor));
   ROS_DEBUG("dem_soil: rotor at %.4f %.4f %.4f m, v = %.3f m/s, w = %.3f rad/s",
             follower_.lastPose().translation().x(), follower_.lastPose().translation().y(),
             follower_.lastPose().translation().z(), follower_.linear().x(),
@@ -295,7 +306,7 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
             "tractor_kinematics_node running on /use_sim_time with the implement's "
             "robot_state_publisher?",
             odom_frame_.c_str(), rotor_link_.c_str(), clockTime().toSec(), tf_timeout_);
-        if (follower_.ready()) saveNodeCheckpoint("tf timeout");
+        if (follower_.ready()) saveNodeCheckpoint("tf timeout", clock_ns_);
         std::exit(1);
       }
       return;
@@ -315,7 +326,7 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
       }
       if (chunks_ % publish_every_ == 0) publishLive(clockTime());
       if (stop_after_ > 0 && run_->sim().time() - run_->passStart() >= stop_after_) {
-        saveNodeCheckpoint("stop_after");
+        saveNodeCheckpoint("stop_after", clock_ns_ + step_ns_);
         phase_ = Phase::kDone;
         ros::shutdown();
         return;
@@ -350,7 +361,7 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
   }
   if (checkpoint_every_ > 0 && (phase_ == Phase::kPass || phase_ == Phase::kLanding) &&
       follower_.ready() && run_->sim().time() >= next_ckpt_) {
-    saveNodeCheckpoint("periodic");
+    saveNodeCheckpoint("periodic", clock_ns_ + step_ns_);
     next_ckpt_ += checkpoint_every_;
   }
   diag_.update();
@@ -406,67 +417,6 @@ void DemSoilNode::finishPass() {
   linger_until_ = (clock_ns_ + step_ns_) * 1e-9 + linger_;
 }
 
-void DemSoilNode::saveNodeCheckpoint(const std::string& why) {
-  dem::saveCheckpoint(run_->sim(), dir_ + "/node.ckpt");
-  nlohmann::json j;
-  j["why"] = why;
-  j["dem_time_s"] = run_->sim().time();
-  j["phase"] = phase_ == Phase::kLanding ? "landing" : "pass";
-  j["land_until_s"] = land_until_;
-  j["rotor_pose_in_bin"] = poseJson(run_->rotor().mesh->pose());
-  j["rotor_linear_mps"] = {follower_.linear().x(), follower_.linear().y(), follower_.linear().z()};
-  j["rotor_angular_radps"] = {follower_.angular().x(), follower_.angular().y(),
-                              follower_.angular().z()};
-  j["sums"] = {torque_sum_,
-               power_sum_,
-               speed_sum_,
-               omega_sum_,
-               static_cast<double>(samples_),
-               static_cast<double>(speed_samples_),
-               force_sum_.x(),
-               force_sum_.y(),
-               force_sum_.z()};
-  std::ofstream(dir_ + "/node_state.json") << j.dump(2) << "\n";
-  ROS_INFO("dem_soil: checkpoint (%s) at DEM t = %.4f s in %s/node.ckpt", why.c_str(),
-           run_->sim().time(), dir_.c_str());
-}
-
-bool DemSoilNode::loadNodeCheckpoint() {
-  const std::string ckpt = dir_ + "/node.ckpt", state = dir_ + "/node_state.json";
-  std::ifstream f(state);
-  if (!f || !std::ifstream(ckpt)) return false;
-  nlohmann::json j;
-  try {
-    f >> j;
-    Eigen::Matrix4d m;
-    for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = j.at("rotor_pose_in_bin").at(k).get<double>();
-    resume_pose_ = Eigen::Isometry3d(m);
-    const auto& s = j.at("sums");
-    torque_sum_ = s.at(0).get<double>();
-    power_sum_ = s.at(1).get<double>();
-    speed_sum_ = s.at(2).get<double>();
-    omega_sum_ = s.at(3).get<double>();
-    samples_ = static_cast<long>(s.at(4).get<double>());
-    speed_samples_ = static_cast<long>(s.at(5).get<double>());
-    if (s.size() >= 9)
-      force_sum_ = dem::Vec3(s.at(6).get<double>(), s.at(7).get<double>(), s.at(8).get<double>());
-    land_until_ = j.at("land_until_s").get<double>();
-    if (j.at("phase").get<std::string>() == "landing") phase_ = Phase::kLanding;
-  } catch (const nlohmann::json::exception& e) {
-    throw ParamError(state + ": not a dem_soil_node checkpoint state (" + e.what() + ")");
-  }
-  dem::loadCheckpoint(run_->sim(), ckpt);
-  dem_t0_ = run_->sim().time();
-  if (phase_ == Phase::kLanding) {
-    // The rotor already stands lifted: landing goes on from the clock's start, no tf needed.
-    run_->rotor().setPose(*resume_pose_, dem::Vec3::Zero(), dem::Vec3::Zero());
-    ros_t0_ns_ = clock_ns_;
-  }
-  resumed_from_ = ckpt + " (t = " + std::to_string(dem_t0_) + " s)";
-  ROS_INFO("dem_soil: resumed from %s", resumed_from_.c_str());
-  return true;
-}
-
 void DemSoilNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   using diagnostic_msgs::DiagnosticStatus;
   const char* names[] = {"pass", "landing", "seeding", "linger", "done"};
@@ -483,7 +433,7 @@ void DemSoilNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("particles", run_->sim().particles().size());
   stat.add("clock_steps", chunks_);
   if (seed_row_ > 0) stat.add("seeds_in_bin", seeding_ ? seeding_->count() : 0);
-  stat.add("simulated_per_wall_s", wall > 0 ? (run_->sim().time() - dem_t0_) / wall : 0.0);
+  stat.add("simulated_per_wall_s", wall > 0 ? (run_->sim().time() - dem_resumed_at_) / wall : 0.0);
 }
 
 }  // namespace ros_io

@@ -2,8 +2,10 @@
 """rostest: invalid parameters and URDFs stop the nodes with an error naming the key (or the
 URDF element) and the value. Each case runs the node in its own namespace and waits for it
 to exit with status 1."""
+import json
 import os
 import subprocess
+import tempfile
 import unittest
 
 import rospkg
@@ -151,6 +153,22 @@ class BadConfig(unittest.TestCase):
         self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
                                         "seed_row": 1, "nominal_spacing": {"soybean": 0.08, "corn": 0.1}},
                       ["dem_soil/seed_row", "dem_tiny_node.yaml", "no seeding section"], implement=plant)
+
+    def test_dem_soil_resume_from_a_foreign_state(self):
+        # A node_state.json without the pass clock of the next tick (an older or foreign file)
+        # stops the resume, naming the file and the key: the run is not continued on guesses.
+        out = tempfile.mkdtemp(prefix="ams_bad_resume_")
+        with open(os.path.join(out, "node.ckpt"), "w") as f:
+            f.write("not read: the state is checked first\n")
+        with open(os.path.join(out, "node_state.json"), "w") as f:
+            json.dump({"phase": "pass", "rotor_pose_in_bin": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}, f)
+        rospy.set_param("/use_sim_time", True)
+        try:
+            self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
+                                            "output_dir": out, "resume": True},
+                          [os.path.join(out, "node_state.json"), "next_tick_ns"])
+        finally:
+            rospy.delete_param("/use_sim_time")
 
     def test_dem_soil_bad_clock_step(self):
         self.run_case("dem_soil_node", {"scenario": "x.yaml", "clock_step": 0.0}, ["dem_soil/clock_step", "0"])

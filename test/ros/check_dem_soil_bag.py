@@ -135,15 +135,20 @@ def check_restart(full, cut):
     # The same settled bed and straw before the pass, and the pass carried on to its end.
     if [x for x, _ in boxes(full)] != [x for x, _ in boxes(cut)]:
         fail("the resumed run's straw before the pass differs")
-    if abs(a["pass_s"] - b["pass_s"]) > 3 * a["clock_step_s"]:
-        fail(f"resumed pass lasted {b['pass_s']} s, uninterrupted {a['pass_s']} s")
-    for k in ("straw_cleaning_rate_percent", "flatness_mm", "mean_power_w"):
-        if b[k] is None or not math.isfinite(b[k]):
-            fail(f"resumed run: {k} = {b[k]}")
+    # The resumed pass takes the uninterrupted one's steps: the checkpoint holds the engine's
+    # state, the pass clock of the next tick and the rotor's last two samples, so the figures
+    # come out the same to the last bit (a stop-and-resume that only came close would be a
+    # different pass: the DEM is chaotic).
+    for k in ("pass_s", "straw_cleaning_rate_percent", "flatness_mm", "mean_power_w", "mean_axis_torque_nm", "mean_force_n",
+              "n_particles", "clods"):
+        if b.get(k) is None or b[k] != a[k]:
+            fail(f"resumed run: {k} = {b.get(k)}, uninterrupted {a.get(k)}")
+    if boxes(full) != boxes(cut):
+        fail(f"resumed run's straw boxes {boxes(cut)} differ from the uninterrupted {boxes(full)}")
     if not 0.0 < b["straw_cleaning_rate_percent"] <= 100.0:
         fail(f"resumed run: straw cleaning {b['straw_cleaning_rate_percent']} %")
-    print(f"restart ok: resumed from {b['resumed_from']}; cleaning {b['straw_cleaning_rate_percent']:.2f} % "
-          f"(uninterrupted {a['straw_cleaning_rate_percent']:.2f} %)")
+    print(f"restart ok: resumed from {b['resumed_from']}; cleaning {b['straw_cleaning_rate_percent']:.2f} %, "
+          f"flatness {b['flatness_mm']:.4f} mm, power {b['mean_power_w']:.4f} W, as uninterrupted")
 
 
 def check_replay(full, report):

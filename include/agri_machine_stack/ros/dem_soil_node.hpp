@@ -56,8 +56,16 @@ class DemSoilNode {
   /// the seeding is over (the row has passed the bin and the seeds have settled).
   bool seedingTick(int64_t next_ns);
   void finishSeeding();
-  void saveNodeCheckpoint(const std::string& why);
-  bool loadNodeCheckpoint();
+  // Checkpoints (dem_soil_checkpoint.cpp). next_tick_ns: the clock of the tick that would
+  // come next (the current one when it has not run yet).
+  void saveNodeCheckpoint(const std::string& why, int64_t next_tick_ns);
+  /// The node's state from output_dir (before the bed is built: a bad file stops the node
+  /// at once); false when there is no checkpoint to resume from.
+  bool readNodeState();
+  /// The engine's state from node.ckpt, once the bed is built.
+  void restoreEngine();
+  /// On resume: the rotor's raw pose at the checkpoint's next tick, from its last two samples.
+  Eigen::Isometry3d resumeTarget() const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   ros::Time clockTime() const;
 
@@ -89,7 +97,8 @@ class DemSoilNode {
   int64_t ros_t0_ns_ = 0;  ///< clock (ns) at which the DEM was at dem_t0_
   /// Seconds of clock since ros_t0_ns_, from the integer clock: the follower and the DEM see
   /// the same times whatever clock value the pass started at.
-  double sincePassClock(int64_t ns) const { return static_cast<double>(ns - ros_t0_ns_) * 1e-9; }
+  double sincePassClock(int64_t ns) const { return passSeconds(ns - ros_t0_ns_); }
+  static double passSeconds(int64_t pass_ns) { return static_cast<double>(pass_ns) * 1e-9; }
   double dem_t0_ = 0.0;
   double land_until_ = 0.0, linger_until_ = 0.0, next_ckpt_ = 0.0;
   std::chrono::steady_clock::time_point waiting_since_, wall0_;
@@ -100,6 +109,10 @@ class DemSoilNode {
   std::string resumed_from_;
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
+  int64_t resume_next_tick_ns_ = 0;  ///< pass clock of the tick after the checkpoint
+  /// The last two rotor samples (pass clock ns, pose in the bin before snapping).
+  std::vector<std::pair<int64_t, Eigen::Isometry3d>> raw_samples_;
+  double dem_resumed_at_ = 0.0;  ///< DEM time (s) this run started from
   std::optional<std::pair<int64_t, Eigen::Isometry3d>> first_sample_;  ///< (clock ns, odom pose)
   bool was_moving_ = false;  ///< the rotor moved between the last two samples before the pass
   static constexpr double kStillM = 1e-6;  ///< m between samples below which the tool stands
