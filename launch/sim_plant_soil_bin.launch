@@ -17,6 +17,7 @@
   <arg name="record" default=""/>
   <arg name="tf_timeout" default="30"/>
   <arg name="seed_row" default="1"/>              <!-- the row behind rotor_clear_1 -->
+  <arg name="drive_settle" default="0"/>          <!-- s of simulated time the tractor stands before it sets off -->
   <arg name="rviz" default="false"/>
   <arg name="pkg" value="$(find agri_machine_stack)"/>
   <include file="$(arg pkg)/launch/soil_bin.launch">
@@ -32,6 +33,7 @@
     <arg name="record" value="$(arg record)"/>
     <arg name="tf_timeout" value="$(arg tf_timeout)"/>
     <arg name="seed_row" value="$(arg seed_row)"/>
+    <arg name="drive_settle" value="$(arg drive_settle)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <!-- The planter seeds every row; the monitor reports on the same run. -->
