@@ -10,6 +10,7 @@ bin_frame: soil_bin          # frame id, default soil_bin: published as a static
 clock_step: 0.02             # s, default 0.02: /clock advances by this; the rotor's tf is needed at every step (a multiple of 1 / tractor_kinematics rate), and the rotor must turn less than half a revolution in it
 start_time: 1.0              # s, default 1: the clock's first value
 tf_timeout: 30.0             # s of wall time, default 30: the node stops (checkpoint kept) when the rotor's transform at the current clock does not come in this long
+start_timeout: 30.0          # s of wall time, default 30: the node stops when the rotor, once in tf, has not set off in this long (no cmd_vel?)
 publish_every: 1             # clock steps, default 1: live soil/surface, soil/heightmap, soil/straw and soil/markers every n steps
 marker_particles: 2000       # particles, default 2000: soil/markers shows about this many (every k-th particle); 0: no markers
 output_dir: ""               # path, default "" (the scenario's output.dir): report (summary.json), CSVs, VTK and checkpoints

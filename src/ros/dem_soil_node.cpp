@@ -38,6 +38,7 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
   step_ns_ = std::llround(p.number("clock_step", 0.02, 1e-4, 1.0) * 1e9);
   clock_ns_ = std::llround(p.number("start_time", 1.0, 1e-3, 1e6) * 1e9);
   tf_timeout_ = p.number("tf_timeout", 30.0, 0.1, 3600.0);
+  start_timeout_ = p.number("start_timeout", 30.0, 0.1, 3600.0);
   publish_every_ = static_cast<long>(p.number("publish_every", 1, 1, 1e6));
   const double markers = p.number("marker_particles", 2000, 0, 1e8);
   dir_ = p.text("output_dir", "");
@@ -147,8 +148,8 @@ void DemSoilNode::placeBin(const Eigen::Isometry3d& odom_rotor, const ros::Time&
   const dem::Vec3 q = turn * odom_rotor.translation();
   std::optional<Eigen::Isometry3d> resume_at;
   if (resume_pose_) resume_at = resumeTarget();
-  const dem::Vec3 target = resume_at ? resume_at->translation()
-                                     : dem::Vec3(run_->rotor().x0, run_->rotor().y, 0.0);
+  const dem::Vec3 target =
+      resume_at ? resume_at->translation() : dem::Vec3(run_->rotor().x0, run_->rotor().y, 0.0);
   bin_from_odom_ =
       Eigen::Translation3d(target.x() - q.x(), target.y() - q.y(), run_->meanSurface()) * turn;
   if (resume_at) {
@@ -202,6 +203,14 @@ bool DemSoilNode::sampleRotor() {
     const bool steady = moved && was_moving_;
     was_moving_ = moved;
     if (!steady) {
+      if (!first_sample_) first_transform_wall_ = std::chrono::steady_clock::now();
+      if (secondsSince(first_transform_wall_) > start_timeout_) {
+        ROS_FATAL(
+            "dem_soil: %s has stood still in tf for %.1f s of wall time (start_timeout), up to "
+            "t = %.3f s: is a driver publishing cmd_vel to tractor_kinematics_node?",
+            rotor_link_.c_str(), start_timeout_, t.toSec());
+        std::exit(1);
+      }
       if (first_sample_ && !moved) {
         ROS_INFO_THROTTLE(
             5.0,

@@ -8,9 +8,11 @@ import subprocess
 import tempfile
 import unittest
 
+import geometry_msgs.msg
 import rospkg
 import rospy
 import rostest
+import tf2_ros
 
 PKG = rospkg.RosPack().get_path("agri_machine_stack")
 URDF = os.path.join(PKG, "urdf")
@@ -39,7 +41,7 @@ class BadConfig(unittest.TestCase):
         with open(os.path.join(URDF, "vrt.urdf")) as f:
             cls.vrt = f.read()
 
-    def run_case(self, node, params, must_contain, implement=None, tractor=True):
+    def run_case(self, node, params, must_contain, implement=None, tractor=True, timeout=30):
         BadConfig.count += 1
         ns = f"/bad_case_{BadConfig.count}"
         if tractor:
@@ -50,7 +52,7 @@ class BadConfig(unittest.TestCase):
         for k, v in params.items():
             rospy.set_param(f"{ns}/{name}/{k}", v)
         p = subprocess.run([node_binary(node), f"__ns:={ns}", f"__name:={name}"],
-                           capture_output=True, text=True, timeout=30)
+                           capture_output=True, text=True, timeout=timeout)
         out = p.stdout + p.stderr
         self.assertEqual(p.returncode, 1, f"{node} {params}: exit {p.returncode}\n{out}")
         for s in must_contain:
@@ -167,6 +169,28 @@ class BadConfig(unittest.TestCase):
             self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
                                             "output_dir": out, "resume": True},
                           [os.path.join(out, "node_state.json"), "next_tick_ns"])
+        finally:
+            rospy.delete_param("/use_sim_time")
+
+    def test_dem_soil_rotor_that_never_sets_off(self):
+        # The rotor stands in tf (a static transform, as from a tractor that gets no cmd_vel):
+        # the pass cannot start, and the node says so after start_timeout instead of waiting on.
+        def static(child, x):
+            t = geometry_msgs.msg.TransformStamped()
+            t.header.stamp = rospy.Time(0)
+            t.header.frame_id = "odom"
+            t.child_frame_id = child
+            t.transform.translation.x = x
+            t.transform.rotation.w = 1.0
+            return t
+        broadcaster = tf2_ros.StaticTransformBroadcaster()
+        broadcaster.sendTransform([static("rotor_1", 0.6), static("implement", 0.0)])
+        rospy.set_param("/use_sim_time", True)
+        try:
+            self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
+                                            "output_dir": tempfile.mkdtemp(prefix="ams_bad_start_"),
+                                            "start_timeout": 1.0},
+                          ["rotor_1", "stood still", "start_timeout", "cmd_vel"], timeout=180)
         finally:
             rospy.delete_param("/use_sim_time")
 

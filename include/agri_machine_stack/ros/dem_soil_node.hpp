@@ -83,7 +83,8 @@ class DemSoilNode {
   // Parameters.
   std::string rotor_link_, odom_frame_, implement_frame_, bin_frame_, dir_;
   int64_t step_ns_ = 20000000, clock_ns_ = 1000000000;
-  double tf_timeout_ = 30.0, checkpoint_every_ = 0.05, stop_after_ = 0.0, linger_ = 2.0;
+  double tf_timeout_ = 30.0, start_timeout_ = 30.0, checkpoint_every_ = 0.05, stop_after_ = 0.0,
+         linger_ = 2.0;
   long publish_every_ = 1;
   size_t marker_every_ = 1;
   bool resume_ = false;
@@ -109,11 +110,12 @@ class DemSoilNode {
   std::string resumed_from_;
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
-  int64_t resume_next_tick_ns_ = 0;  ///< pass clock of the tick after the checkpoint
+  int64_t resume_next_tick_ns_ = 0;               ///< pass clock of the tick after the checkpoint
   /// The last two rotor samples (pass clock ns, pose in the bin before snapping).
   std::vector<std::pair<int64_t, Eigen::Isometry3d>> raw_samples_;
   double dem_resumed_at_ = 0.0;  ///< DEM time (s) this run started from
   std::optional<std::pair<int64_t, Eigen::Isometry3d>> first_sample_;  ///< (clock ns, odom pose)
+  std::chrono::steady_clock::time_point first_transform_wall_;  ///< the rotor first seen in tf
   bool was_moving_ = false;  ///< the rotor moved between the last two samples before the pass
   static constexpr double kStillM = 1e-6;  ///< m between samples below which the tool stands
   nlohmann::json summary_;  ///< the report (summary.json), the seeding added when it ends
