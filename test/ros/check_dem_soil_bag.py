@@ -19,6 +19,7 @@ import os
 import sys
 
 import rosbag
+import yaml
 import sensor_msgs.point_cloud2 as pc2
 
 TOPICS = ["/soil/surface", "/soil/heightmap", "/soil/profile", "/soil/straw", "/soil/tool_wrench",
@@ -186,9 +187,14 @@ def check_repeat(full_bag, late_bag, settle):
         fail(f"the late run has {len(pb)} tool_power and {len(wb)} tool_wrench messages, the full run {len(pa)}")
     if not any(abs(b[1]) > 0.0 for b in pb):
         fail("the late run's rotor met no soil before its stop: nothing to compare")
+    # The late tractor stood `settle` s of clock from the node's start_time on, so its pass
+    # cannot have begun earlier (each run's driver also comes up after its own lag).
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config",
+                           "dem_soil_node.yaml")) as f:
+        start = float(yaml.safe_load(f)["start_time"])
+    if pb[0][0] < start + settle - 1e-6:
+        fail(f"the late run's pass began at t = {pb[0][0]} s, but its tractor stood {settle} s from {start} s")
     shift = pb[0][0] - pa[0][0]
-    if shift < settle - 1e-6:
-        fail(f"the late run's pass began {shift} s after the full run's, but its tractor stood {settle} s")
     for k, (a, b) in enumerate(zip(pa, pb)):
         if abs((b[0] - a[0]) - shift) > 1e-6:
             fail(f"tool_power {k}: stamp {b[0]} s in the late run, {a[0]} + {shift} s expected")
