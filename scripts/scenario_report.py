@@ -211,6 +211,11 @@ def main():
                "eq16_fitted_percent": plow_fitted_burial(float(pl.get("theta", 12)), float(pl.get("delta_theta", 11)))}
         if s.get("straw_burial_rate_percent") is not None:
             fig["straw_burial_rate_percent"] = s["straw_burial_rate_percent"]
+        # Eq (15) is a share of the top layer's soil in the box: it means a turned slice only
+        # where the box still holds its soil; a box the bodies emptied keeps crumbs on its floor.
+        kept = [k for k in s.get("box_tilled_soil_kept_percent_per_box", []) if k is not None]
+        if kept:
+            fig["box_soil_kept_percent"] = sum(kept) / len(kept)
     elif machine == "cult":
         import yaml
         with open(s["scenario"]) as f:
@@ -259,6 +264,12 @@ def main():
         lines.append(f"| eq (16) fitted at this theta, delta_theta | | {fig['eq16_fitted_percent']:.2f} |")
         if "straw_burial_rate_percent" in fig:
             lines.append(f"| straw burial rate | {fig['straw_burial_rate_percent']:.2f} | |")
+        if "box_soil_kept_percent" in fig:
+            lines.append(f"| tilled soil left in the measured boxes, % of before | {fig['box_soil_kept_percent']:.1f} | |")
+            if fig["box_soil_kept_percent"] < 50.0:
+                lines += ["", f"**Warning:** the measured boxes keep only {fig['box_soil_kept_percent']:.0f} % of "
+                          "their soil: the bodies pushed it on instead of turning it into the furrows, and eq (15) "
+                          "here is the share of the crumbs left on the furrow floor, not a burial of turned slices."]
     if machine == "cult":
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "

@@ -271,6 +271,7 @@ void SoilBinRun::prepare() {
     boxes_.push_back({x, x + cfg_.box_length, sy.first, sy.second, -1.0, 10.0});
   }
   straw_before_ = strawNow();
+  tracer_before_ = tracerMassInBoxes();
   surface_straw_before_ = surfaceStrawMass(before_);
   rotor_.z_bottom = mean_surface_ - cfg_.depth;
   sim.addTool(rotor_.mesh);
@@ -293,6 +294,21 @@ void SoilBinRun::prepare() {
 
 std::pair<double, double> SoilBinRun::workedX() const {
   return {std::max(0.0, rotor_.x0 + rotor_.radius), std::min(cfg_.bed.length, rotor_.x0 + cfg_.distance - rotor_.back())};
+}
+
+std::vector<double> SoilBinRun::tracerMassInBoxes() const {
+  // The settled tilled layer's soil (every tracer sublayer) inside each box, wherever it lies.
+  const auto& p = sim_->particles();
+  std::vector<double> m(boxes_.size(), 0.0);
+  for (size_t i = 0; i < p.size(); ++i) {
+    const uint32_t id = p.id[i];
+    if (id >= tracer_.size() || tracer_[id] < 0) continue;
+    const Vec3 x = p.position(i);
+    for (size_t b = 0; b < boxes_.size(); ++b) {
+      if (boxes_[b].contains(x)) m[b] += p.mass[i];
+    }
+  }
+  return m;
 }
 
 std::pair<double, double> SoilBinRun::stripY() const {
@@ -389,6 +405,10 @@ SoilBinResults SoilBinRun::measure() const {
       mass[tracer_[id]][k] += p.mass[i];
     }
     r.tracer_mass.push_back(mass);
+    double kept = 0.0;
+    for (const auto& layer : mass) kept += layer[0] + layer[1] + layer[2];
+    const double before = tracer_before_[r.tracer_mass.size() - 1];
+    r.box_soil_kept.push_back(before > 0 ? nlohmann::json(100.0 * kept / before) : nlohmann::json(nullptr));
     const double total = mass[0][0] + mass[0][1] + mass[0][2];
     r.burial.push_back(total > 0 ? nlohmann::json(100.0 * mass[0][2] / total) : nlohmann::json(nullptr));
   }
@@ -441,6 +461,8 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
   j["lost_mass_kg"] = sim_->lostMass();
   j["soil_breakage_rate_percent"] = r.clod_d.empty() ? 0.0 : quality::soilBreakageRate(r.clod_d, r.clod_m);
   j["surface_soil_burial_rate_percent_per_box"] = r.burial;
+  j["box_tilled_soil_before_kg_per_box"] = tracer_before_;
+  j["box_tilled_soil_kept_percent_per_box"] = r.box_soil_kept;
   j["bin_m"] = {cfg_.bed.length, cfg_.bed.width, cfg_.bed.tilled_depth + cfg_.bed.pan_depth};
   const auto wx = workedX();
   const auto sy = stripY();

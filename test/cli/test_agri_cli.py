@@ -354,7 +354,8 @@ class ScenarioReport(Base):
         summary = {"scenario": scen, "bin_m": [0.9, 0.55, 0.125], "n_particles": 3000, "n_straw": 0,
                    "simulated_s": 0.7, "wall_s": 20.0, "forward_speed_mps": 1.1, "rotor_rpm": 0.0,
                    "tool": "plough body", "straw_cleaning_rate_percent": None,
-                   "surface_soil_burial_rate_percent_per_box": [80.0, None, 60.0], "straw_burial_rate_percent": 40.0}
+                   "surface_soil_burial_rate_percent_per_box": [80.0, None, 60.0], "straw_burial_rate_percent": 40.0,
+                   "box_tilled_soil_kept_percent_per_box": [90.0, 80.0, None]}
         with open(os.path.join(d, "summary.json"), "w") as f:
             json.dump(summary, f)
         r = self.run_report("plow", d)
@@ -367,6 +368,18 @@ class ScenarioReport(Base):
         eq16 = -133.4 + 2.92 * 10 + 36.5 * 9 - 0.012 * 90 - 0.11 * 100 - 1.61 * 81
         self.assertAlmostEqual(fig["eq16_fitted_percent"], eq16, places=9)
         self.assertEqual(fig["straw_burial_rate_percent"], 40.0)
+        self.assertEqual(fig["box_soil_kept_percent"], 85.0)  # the boxes that held soil before
+        with open(os.path.join(d, "report.md")) as f:
+            self.assertNotIn("Warning", f.read())
+        # Boxes the bodies emptied: the report says eq (15) is then of the crumbs left.
+        summary["box_tilled_soil_kept_percent_per_box"] = [6.0, 9.0, None]
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        self.assertEqual(self.run_report("plow", d).returncode, 0)
+        with open(os.path.join(d, "report.md")) as f:
+            md = f.read()
+        self.assertIn("| tilled soil left in the measured boxes, % of before | 7.5 |", md)
+        self.assertIn("keep only 8 % of their soil", md)
 
     def test_missing_outputs(self):
         r = self.run_report("plant", os.path.join(self.tmp, "nothing"))
@@ -436,6 +449,12 @@ class DemCli(Base):
             whole = sum(float(top[k]) for k in ("mass_top_third_kg", "mass_middle_third_kg", "mass_bottom_third_kg"))
             if whole > 0:
                 self.assertAlmostEqual(rate, 100 * float(top["mass_bottom_third_kg"]) / whole, places=6)
+            # The soil the box kept: every layer's mass after over the box's tilled soil before.
+            after = sum(float(r[k]) for r in tr if int(r["box"]) == b
+                        for k in ("mass_top_third_kg", "mass_middle_third_kg", "mass_bottom_third_kg"))
+            before = j["box_tilled_soil_before_kg_per_box"][b]
+            self.assertGreater(before, 0.0)
+            self.assertAlmostEqual(j["box_tilled_soil_kept_percent_per_box"][b], 100 * after / before, places=6)
 
     def test_interrupt_and_resume_equals_an_uninterrupted_run(self):
         import signal

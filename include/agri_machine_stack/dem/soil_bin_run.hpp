@@ -90,6 +90,9 @@ struct SoilBinResults {
   std::vector<double> clod_d, clod_m;     ///< clod diameters (m) and masses (kg)
   std::vector<std::array<std::array<double, 3>, 3>> tracer_mass;  ///< [box][layer][third] (kg)
   nlohmann::json burial;                  ///< PLOW eq (15) per box (null: no layer-0 soil)
+  /// The tilled layer's soil left in each box after the pass, % of what it held before (a box
+  /// a tool has emptied gives an eq (15) of the crumbs on its floor; null: the box held none).
+  nlohmann::json box_soil_kept;
 };
 
 class SoilBinRun {
@@ -153,7 +156,9 @@ class SoilBinRun {
   Heightmap before_;
   std::vector<Box> boxes_;
   std::vector<double> straw_before_;
+  std::vector<double> tracer_before_;  ///< tilled-layer soil per box before the pass (kg)
   double surface_straw_before_ = 0.0;
+  std::vector<double> tracerMassInBoxes() const;
 };
 
 /// Writes a heightmap as x_m,y_m,z_m rows (empty cells blank).
