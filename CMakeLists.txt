@@ -77,6 +77,8 @@ add_library(ams_core
   src/dem/active_region.cpp
   src/dem/materials_yaml.cpp
   src/dem/soil_bin.cpp
+  src/dem/bed_builder.cpp
+  src/dem/bed_cache.cpp
   src/dem/soil_bin_run.cpp
   src/dem/bin_rotor.cpp
   src/dem/tool_pose_follower.cpp

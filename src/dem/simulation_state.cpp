@@ -158,6 +158,11 @@ void Simulation::setTimeStep(double dt) {
   dt_ = dt;
 }
 
+void Simulation::setMaxSpeed(double v) {
+  if (!(v > 0)) throw DemError("max speed must be > 0 m/s, not " + std::to_string(v));
+  opt_.max_speed = v;
+}
+
 double Simulation::rayleighStep(int species, double radius) const {
   return opt_.rayleigh_fraction * rayleighTime(mat_.species(species), radius);
 }

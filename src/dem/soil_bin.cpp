@@ -129,7 +129,9 @@ size_t layStraw(Simulation& sim, const StrawSpec& s, int species) {
 }
 
 Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y0, double y1,
-                           double cell, const std::vector<int>& species, double max_speed) {
+                           double cell, const std::vector<int>& species, double max_speed, double probe_radius) {
+  if (!(cell > 0) || !std::isfinite(cell)) throw DemError("heightmap: the cell must be > 0 m");
+  if (!(probe_radius >= 0) || !std::isfinite(probe_radius)) throw DemError("heightmap: the probe radius must be >= 0 m");
   Heightmap h;
   const double v2max = max_speed * max_speed;
   h.x0 = x0;
@@ -137,19 +139,32 @@ Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y
   h.cell = cell;
   h.nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)));
   h.ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)));
-  h.height.assign(static_cast<size_t>(h.nx) * h.ny, 0.0);
-  h.valid.assign(h.height.size(), false);
+  h.height.assign(static_cast<size_t>(h.nx) * h.ny, 0.0);  // a probe that meets no sphere stops on the floor
+  h.valid.assign(h.height.size(), true);
   const Particles& p = sim.particles();
+  const double rp = probe_radius;
   for (size_t i = 0; i < p.size(); ++i) {
     if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
     if (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i] > v2max) continue;
-    const int ix = static_cast<int>(std::floor((p.x[i] - x0) / cell));
-    const int iy = static_cast<int>(std::floor((p.y[i] - y0) / cell));
-    if (ix < 0 || iy < 0 || ix >= h.nx || iy >= h.ny) continue;
-    const size_t c = static_cast<size_t>(iy) * h.nx + ix;
-    const double top = p.z[i] + p.radius[i];
-    if (!h.valid[c] || top > h.height[c]) h.height[c] = top;
-    h.valid[c] = true;
+    // A probe of radius rp coming down along the vertical through (cx, cy) first touches the
+    // sphere (centre c, radius r) when its centre is sqrt((r + rp)^2 - d^2) above c, d the
+    // horizontal distance; its lowest point is then rp lower.
+    const double reach = p.radius[i] + rp;
+    const int i0 = std::max(0, static_cast<int>(std::ceil((p.x[i] - reach - x0) / cell - 0.5)));
+    const int i1 = std::min(h.nx - 1, static_cast<int>(std::floor((p.x[i] + reach - x0) / cell - 0.5)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil((p.y[i] - reach - y0) / cell - 0.5)));
+    const int j1 = std::min(h.ny - 1, static_cast<int>(std::floor((p.y[i] + reach - y0) / cell - 0.5)));
+    for (int j = j0; j <= j1; ++j) {
+      const double dy = y0 + (j + 0.5) * cell - p.y[i];
+      for (int k = i0; k <= i1; ++k) {
+        const double dx = x0 + (k + 0.5) * cell - p.x[i];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 > reach * reach) continue;
+        const double top = p.z[i] + std::sqrt(reach * reach - d2) - rp;
+        double& z = h.height[static_cast<size_t>(j) * h.nx + k];
+        z = std::max(z, top);
+      }
+    }
   }
   return h;
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "agri_machine_stack/dem/bed_cache.hpp"
 #include "agri_machine_stack/quality/seedbed_indices.hpp"
 
 namespace agri_machine_stack {
@@ -34,13 +35,13 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"", {"materials", "seed", "bed", "settle", "straw", "bonds", "tool", "run", "timestep", "output", "active_region", "seeding"}},
       {"bonds", {"species", "gap", "normal_stiffness", "shear_stiffness", "critical_normal", "critical_shear", "radius_ratio"}},
       {"bed", {"length", "width", "tilled_depth", "pan_depth", "radius_min", "radius_max", "tilled_porosity", "pan_porosity"}},
-      {"settle", {"ke_per_particle", "max_time", "straw_time"}},
+      {"settle", {"ke_per_particle", "max_time", "straw_time", "compact_max_time"}},
       {"straw", {"mass_per_area", "lengths", "diameter"}},
       {"tool", {"urdf", "rotor", "plough", "radius", "blades", "blade_height", "blade_thickness", "blade_width", "rpm", "speed",
                 "depth", "start_x", "y"}},
       {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry"}},
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
-      {"output", {"dir", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
+      {"output", {"dir", "bed_cache", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s", "checkpoint_every_s"}},
       {"active_region", {"margin", "rest_speed", "update_every"}},
       {"seeding", {"diameter", "density", "clearance", "settle_s", "in_flight"}}};
   if (!sc.IsMap()) throw DemError(file + ": a scenario is a map of sections");
@@ -119,6 +120,10 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
   c.settle_ke = num(st, "ke_per_particle", c.settle_ke, file, "settle");
   c.settle_max = num(st, "max_time", c.settle_max, file, "settle");
   c.straw_time = num(st, "straw_time", c.straw_time, file, "settle");
+  c.compact_max = num(st, "compact_max_time", c.compact_max, file, "settle");
+  if (!(c.settle_ke >= 0) || !(c.settle_max > 0) || !(c.straw_time >= 0) || !(c.compact_max >= 0)) {
+    throw DemError(file + ": settle needs ke_per_particle >= 0 J, max_time > 0 s, straw_time >= 0 s, compact_max_time >= 0 s");
+  }
   if (const YAML::Node sw = sc["straw"]) {
     c.has_straw = true;
     c.straw.mass_per_area = num(sw, "mass_per_area", c.straw.mass_per_area, file, "straw");
@@ -159,6 +164,11 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
   if (!(c.land_s >= 0)) throw DemError(file + ": run.land_s must be >= 0 s");
   const YAML::Node out = sc["output"];
   if (out && out["dir"]) c.dir = out["dir"].as<std::string>();
+  c.bed_cache = BedCache::defaultDir();
+  if (out && out["bed_cache"]) {
+    c.bed_cache = out["bed_cache"].as<std::string>();
+    if (c.bed_cache == "off") c.bed_cache.clear();
+  }
   c.heightmap_cell = num(out, "heightmap_cell", c.heightmap_cell, file, "output");
   c.surface_max_speed = num(out, "surface_max_speed", c.surface_max_speed, file, "output");
   c.vtk_frames = static_cast<int>(num(out, "vtk_frames", c.vtk_frames, file, "output"));
@@ -207,7 +217,6 @@ SoilBinRun::SoilBinRun(SoilBinConfig cfg) : cfg_(std::move(cfg)), mat_(loadMater
     }
   }
   sim_ = std::make_unique<Simulation>(mat_, cfg_.sim);
-  info_ = generateBed(*sim_, cfg_.bed, tilled_, pan_, tool_);
   if (cfg_.urdf_rotor) {
     const auto& u = *cfg_.urdf_rotor;
     rotor_ = makeBinRotorFromUrdf(u.xml, u.source, u.link, u.package_root, tool_, "rotor_link");
@@ -219,10 +228,52 @@ SoilBinRun::SoilBinRun(SoilBinConfig cfg) : cfg_(std::move(cfg)), mat_(loadMater
 }
 
 void SoilBinRun::prepare() {
-  Simulation& sim = *sim_;
-  sim.initialise();
-  std::cerr << "[dem] " << sim.particles().size() << " particles, dt = " << sim.dt() << " s; settling\n";
-  settle_time_ = settle(sim, cfg_.settle_ke, cfg_.settle_max);
+  PourOptions pour;
+  pour.settle_ke = cfg_.settle_ke;
+  pour.settle_max = cfg_.settle_max;
+  pour.compact_max = cfg_.compact_max;
+  // The poured bed comes from the cache when one was made for the same key; the bonds, the
+  // straw and the rotor come after it, on either path.
+  const BedCache cache(cfg_.bed_cache);
+  const nlohmann::json key = BedCache::key(cfg_.bed, pour, mat_, cfg_.sim);
+  std::optional<PouredBed> cached;
+  if (cache.enabled()) {
+    addBinWalls(*sim_, cfg_.bed, tool_);
+    cached = cache.load(key, *sim_);
+    // A refused file may have half-loaded: start again from an empty simulation (assigned in
+    // place, so that references to it stay valid).
+    if (!cached) *sim_ = Simulation(mat_, cfg_.sim);
+  }
+  Simulation& bin = *sim_;
+  bed_file_ = cache.enabled() ? cache.stem(key) + ".ckpt" : "";
+  bed_from_cache_ = cached.has_value();
+  if (cached) {
+    bed_ = *cached;
+  } else {
+    try {
+      bed_ = pourBed(bin, cfg_.bed, tilled_, pan_, tool_, pour);
+    } catch (const DemError& e) {
+      throw DemError(cfg_.file + ": " + e.what());
+    }
+    cache.store(key, bin, bed_);
+  }
+  prepareOnBed(bin);
+}
+
+void SoilBinRun::prepareOnBed(Simulation& sim) {
+  info_ = bed_.info;
+  settle_time_ = bed_.pour_s;
+  std::cerr << "[dem] " << sim.particles().size() << " particles poured and settled in " << settle_time_
+            << " s simulated, dt = " << sim.dt() << " s\n";
+  {
+    // Order of the settled bed's interior (both layers), neighbours within 1.2 mean diameters.
+    const BedSpec& b = cfg_.bed;
+    const double dmean = b.radius_min + b.radius_max;
+    const Box inner{bed_.tilled.interior.x0, bed_.tilled.interior.x1, bed_.tilled.interior.y0,
+                    bed_.tilled.interior.y1, b.pan_depth > 0 ? bed_.pan.interior.z0 : bed_.tilled.interior.z0,
+                    bed_.tilled.interior.z1};
+    q6_ = bondOrderQ6(sim.particles(), inner, {tilled_, pan_}, 1.2 * dmean);
+  }
   if (cfg_.bonds) {
     for (const auto& name : cfg_.bonds->species) {
       n_bonds_ += sim.bondTouching(mat_.index(name), cfg_.bonds->params, cfg_.bonds->gap);
@@ -269,6 +320,11 @@ void SoilBinRun::prepare() {
   const auto sy = stripY();
   for (double x = wx.first; x + cfg_.box_length <= wx.second; x += cfg_.box_length) {
     boxes_.push_back({x, x + cfg_.box_length, sy.first, sy.second, -1.0, 10.0});
+  }
+  {
+    SoilBinResults untouched;
+    linesOf(before_, untouched);
+    flatness_before_mm_ = untouched.profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(untouched.profiles);
   }
   straw_before_ = strawNow();
   tracer_before_ = tracerMassInBoxes();
@@ -355,16 +411,8 @@ double SoilBinRun::surfaceStrawMass(const Heightmap& h) const {
   return m;
 }
 
-SoilBinResults SoilBinRun::measure() const {
-  SoilBinResults r;
-  r.surface = surface(cfg_.surface_max_speed);
-  r.straw_after = strawNow();
-  try {
-    r.cleaning_percent = quality::strawCleaningRate(straw_before_, r.straw_after);
-  } catch (const quality::QualityError&) {
-  }
+void SoilBinRun::linesOf(const Heightmap& h, SoilBinResults& r) const {
   // Transverse lines (along y) of the surface over the worked length and the strip.
-  const Heightmap& h = r.surface;
   const auto wx = workedX();
   const auto sy = stripY();
   for (int i = 0; i < h.nx; ++i) {
@@ -385,6 +433,19 @@ SoilBinResults SoilBinRun::measure() const {
       r.profile_y.push_back(ly);
     }
   }
+}
+
+SoilBinResults SoilBinRun::measure() const {
+  SoilBinResults r;
+  r.surface = surface(cfg_.surface_max_speed);
+  r.straw_after = strawNow();
+  try {
+    r.cleaning_percent = quality::strawCleaningRate(straw_before_, r.straw_after);
+  } catch (const quality::QualityError&) {
+  }
+  linesOf(r.surface, r);
+  const auto wx = workedX();
+  const auto sy = stripY();
   r.flatness_lines = static_cast<int>(r.profiles.size());
   r.flatness_mm = r.profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(r.profiles);
   // Tracer-layer masses per box: for each tracer sublayer (0 = the settled tilled layer's
@@ -443,8 +504,14 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
   j["simulated_s"] = sim_->time();
   j["pass_s"] = sim_->time() - t_pass0_;
   j["settle_s"] = settle_time_;
-  j["generated_porosity_tilled"] = info_.generated_porosity_tilled;
-  j["generated_porosity_pan"] = info_.generated_porosity_pan;
+  j["porosity_tilled"] = bed_.tilled.reached;
+  j["porosity_pan"] = cfg_.bed.pan_depth > 0 ? nlohmann::json(bed_.pan.reached) : nlohmann::json(nullptr);
+  j["porosity_tilled_poured"] = bed_.tilled.poured;
+  j["porosity_pan_poured"] = cfg_.bed.pan_depth > 0 ? nlohmann::json(bed_.pan.poured) : nlohmann::json(nullptr);
+  j["bed_order_q6"] = q6_;
+  j["bed_from_cache"] = bed_from_cache_;
+  j["bed_cache_file"] = bed_file_.empty() ? nlohmann::json(nullptr) : nlohmann::json(bed_file_);
+  j["flatness_before_mm"] = flatness_before_mm_;
   j["flatness_mm"] = r.flatness_mm;
   j["flatness_lines"] = r.flatness_lines;
   j["straw_cleaning_rate_percent"] = r.cleaning_percent ? nlohmann::json(*r.cleaning_percent) : nlohmann::json(nullptr);

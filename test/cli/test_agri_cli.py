@@ -514,6 +514,38 @@ class DemCli(Base):
         self.assertEqual(len(clods), j["clods"])
         self.assertTrue(any(float(c["diameter_m"]) > 0.025 for c in clods))
 
+    def test_bed_cache_gives_the_fresh_run(self):
+        # The first run pours the bed and stores it; the second takes it from the cache and
+        # its every figure equals the first's (only the wall time and the cache flag differ).
+        beds = os.path.join(self.tmp, "beds")
+        runs = []
+        for name in ("cold", "warm"):
+            out = os.path.join(self.tmp, name)
+            with open(self.scenario(out)) as f:
+                text = f.read().replace("output: {", f"output: {{bed_cache: {beds}, ")
+            r = agri("dem", "run", self.path(f"{name}.yaml", text))
+            runs.append((json.loads(r.stdout), r.stderr))
+        (cold, cold_err), (warm, warm_err) = runs
+        self.assertFalse(cold["bed_from_cache"])
+        self.assertTrue(warm["bed_from_cache"])
+        self.assertIn("bed from the cache: " + warm["bed_cache_file"], warm_err)
+        self.assertNotIn("layer poured", warm_err)
+        self.assertTrue(os.path.exists(cold["bed_cache_file"]))
+        for k in cold:
+            if k in ("wall_s", "bed_from_cache", "scenario") or "per_s" in k or k.startswith("wall"):
+                continue
+            self.assertEqual(cold[k], warm[k], k)
+        # A corrupt file is refused by name and the bed is poured again, giving the same run.
+        with open(cold["bed_cache_file"], "r+b") as f:
+            f.seek(64)
+            f.write(b"garbage!")
+        out = os.path.join(self.tmp, "again")
+        with open(self.scenario(out)) as f:
+            text = f.read().replace("output: {", f"output: {{bed_cache: {beds}, ")
+        r = agri("dem", "run", self.path("again.yaml", text))
+        self.assertIn(cold["bed_cache_file"] + " refused", r.stderr)
+        self.assertEqual(json.loads(r.stdout)["flatness_mm"], cold["flatness_mm"])
+
     def test_bad_scenarios(self):
         bad = self.path("bad.yaml", "seed: 1\n")
         self.fails_with(["dem", "run", bad], "bad.yaml", "materials")
@@ -546,7 +578,7 @@ class DemCli(Base):
         # the run stops, names the particle, and keeps the periodic checkpoint before it.
         out = os.path.join(self.tmp, "blow")
         with open(self.scenario(out)) as f:
-            text = f.read().replace("output: {", "timestep: {max_speed: 1.2}\noutput: {checkpoint_every_s: 0.01, ")
+            text = f.read().replace("output: {", "timestep: {max_speed: 1.2}\noutput: {checkpoint_every_s: 0.004, ")
         r = subprocess.run([AGRI, "dem", "run", self.path("blow.yaml", text)], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("blow-up at step", r.stderr)

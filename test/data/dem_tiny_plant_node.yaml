@@ -3,7 +3,7 @@
 materials: ../../config/dem/materials_plant.yaml
 seed: 5
 bed: {length: 0.85, width: 0.30, tilled_depth: 0.02, pan_depth: 0.01}
-settle: {ke_per_particle: 1.0e-8, max_time: 0.08, straw_time: 0.03}
+settle: {ke_per_particle: 1.0e-8, max_time: 0.2, straw_time: 0.03}
 straw: {mass_per_area: 0.74962, lengths: [0.05], diameter: 0.008}
 tool: {start_x: -0.38, y: 0.15}
 run: {distance: 0.86, strip_width: 0.29, box_length: 0.1, land_s: 0.04}

@@ -78,14 +78,28 @@ TEST(SoilBin, BedGenerationAndStrawMassPerArea) {
 TEST(SoilBin, HeightmapBoxesAndClodsByHand) {
   MaterialTable m = vrt();
   Simulation sim(m, SimulationOptions{});
-  sim.particles().add(Vec3(0.005, 0.005, 0.02), 0.005, 1280, 1);
-  sim.particles().add(Vec3(0.006, 0.004, 0.05), 0.004, 1280, 1);  // same cell, higher
+  sim.particles().add(Vec3(0.004, 0.005, 0.02), 0.005, 1280, 1);
+  sim.particles().add(Vec3(0.006, 0.004, 0.05), 0.004, 1280, 1);  // over the same probe, higher
   sim.particles().add(Vec3(0.015, 0.005, 0.01), 0.005, 1280, 1);
   const auto h = surfaceHeightmap(sim, 0, 0.03, 0, 0.01, 0.01, {1});
   ASSERT_EQ(h.nx, 3);
-  EXPECT_NEAR(h.height[0], 0.054, 1e-12);
-  EXPECT_NEAR(h.height[1], 0.015, 1e-12);
-  EXPECT_FALSE(h.valid[2]);
+  // Probe through (0.005, 0.005): the second sphere, 1.414 mm off its centre, is met at
+  // 0.05 + sqrt(0.004^2 - 2e-6) = 0.05 + sqrt(1.4e-5) (the first at 0.02 + sqrt(2.4e-5)).
+  EXPECT_NEAR(h.height[0], 0.05 + std::sqrt(1.4e-5), 1e-12);
+  EXPECT_NEAR(h.height[1], 0.015, 1e-12);  // straight over the third's centre
+  EXPECT_TRUE(h.valid[2]);                 // no sphere under (0.025, 0.005): the probe meets the floor
+  EXPECT_DOUBLE_EQ(h.height[2], 0.0);
+  // A probe ball of radius 2 mm touches the second sphere where their centres are 6 mm apart:
+  // its centre sqrt(0.006^2 - 2e-6) above the sphere's, its lowest point 2 mm lower.
+  const auto hp = surfaceHeightmap(sim, 0, 0.03, 0, 0.01, 0.01, {1}, 1e300, 0.002);
+  EXPECT_NEAR(hp.height[0], 0.05 + std::sqrt(3.4e-5) - 0.002, 1e-12);
+  // The third sphere reaches the probe through (0.025, 0.005) at 10 mm: 0.01 + sqrt(0.007^2 - 0.01^2)
+  // has no real root, so that probe still meets the floor; the first reaches cell 1's probe
+  // (11 mm away) neither.
+  EXPECT_DOUBLE_EQ(hp.height[2], 0.0);
+  EXPECT_NEAR(hp.height[1], 0.01 + 0.005, 1e-12);
+  EXPECT_THROW(surfaceHeightmap(sim, 0, 0.03, 0, 0.01, 0.0, {1}), DemError);
+  EXPECT_THROW(surfaceHeightmap(sim, 0, 0.03, 0, 0.01, 0.01, {1}, 1e300, -0.001), DemError);
   sim.addBond(0, 2, BondParameters{});
   std::vector<double> d, mass;
   clodSizes(sim, {1}, d, mass);

@@ -88,6 +88,9 @@ class Simulation {
   /// Changes the time step from the next step on (velocity Verlet takes a new step between
   /// steps). Throws DemError for dt <= 0 or not finite.
   void setTimeStep(double dt);
+  /// Changes the blow-up speed limit (options().max_speed) from the next step on: a bed
+  /// builder lets poured particles fall faster than a pass allows. Throws DemError for v <= 0.
+  void setMaxSpeed(double v);
   /// rayleigh_fraction (options) x the Rayleigh time of a sphere of `species` and `radius`.
   double rayleighStep(int species, double radius) const;
 

@@ -27,11 +27,11 @@ struct BedInfo {
   double generated_porosity_pan = 0.0;
 };
 
-/// Adds floor and side walls (species `wall`) and the bed's particles: the pan (species
-/// `pan`) from z = 0 to pan_depth, the tilled layer (species `tilled`) above it to
-/// pan_depth + tilled_depth. Particles sit on a lattice whose spacing gives the target
-/// porosity (never closer than touching), jittered by a seeded RNG, with radii uniform in
-/// [radius_min, radius_max].
+/// A jittered lattice bed, for the benchmark against LIGGGHTS only (both codes start from the
+/// same positions): floor and side walls (species `wall`), the pan (species `pan`) from z = 0
+/// to pan_depth, the tilled layer (species `tilled`) above it. The lattice step gives the
+/// porosity but never comes closer than touching. Soil bins pour their beds instead
+/// (bed_builder.hpp: pourBed).
 BedInfo generateBed(Simulation& sim, const BedSpec& spec, int tilled, int pan, int wall);
 
 /// Steps until the mean kinetic energy per particle drops below `ke_per_particle` (J) or
@@ -51,9 +51,12 @@ struct StrawSpec {
 /// current surface until the mass per area is reached; returns the straw count.
 size_t layStraw(Simulation& sim, const StrawSpec& spec, int straw_species);
 
-/// Highest point of the given species over a regular grid (cell size h from (x0, y0)):
-/// height[iy * nx + ix] = max (z + r) of the particles whose centre lies in the cell; cells
-/// without any are marked invalid.
+/// The surface as a profilometer sees it: over a regular grid (cell size h from (x0, y0)), a
+/// vertical probe comes down through each cell's centre, and the height is where it first
+/// meets a sphere of the given species (ray-sphere intersection; a probe of radius
+/// probe_radius touches a sphere where their centres are r + probe_radius apart, and its
+/// lowest point gives the height). A probe that meets no sphere stops on the bin floor, z = 0:
+/// no cell is empty (every `valid` is true).
 struct Heightmap {
   double x0 = 0, y0 = 0, cell = 0.01;
   int nx = 0, ny = 0;
@@ -61,8 +64,10 @@ struct Heightmap {
   std::vector<bool> valid;
 };
 /// Particles faster than max_speed (m/s) are in flight, not surface, and are left out.
+/// Throws DemError for cell <= 0 or probe_radius < 0.
 Heightmap surfaceHeightmap(const Simulation& sim, double x0, double x1, double y0, double y1,
-                           double cell, const std::vector<int>& species, double max_speed = 1e300);
+                           double cell, const std::vector<int>& species, double max_speed = 1e300,
+                           double probe_radius = 0.0);
 
 struct Box {
   double x0, x1, y0, y1, z0, z1;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "agri_machine_stack/dem/bed_builder.hpp"
 #include "agri_machine_stack/dem/bin_rotor.hpp"
 #include "agri_machine_stack/dem/materials_yaml.hpp"
 #include "agri_machine_stack/dem/seed_placement.hpp"
@@ -29,6 +30,7 @@ struct SoilBinConfig {
   ActiveRegionOptions window;
   BedSpec bed;
   double settle_ke = 1e-8, settle_max = 0.4, straw_time = 0.15;
+  double compact_max = 0.4;  ///< s simulated of frictionless compaction per layer, at most
   bool has_straw = false;
   StrawSpec straw;
   /// Bonded (cohesive) soil: the settled bed's touching pairs of these species are bonded.
@@ -51,6 +53,8 @@ struct SoilBinConfig {
   double depth = 0.15, distance = 0.3, strip_width = 0.25, box_length = 0.1, land_s = 0.1;
   bool open_entry = true;
   std::string dir = "results/dem";
+  /// Folder of the bed cache (BedCache), empty: off. Default BedCache::defaultDir().
+  std::string bed_cache;
   double heightmap_cell = 0.01, surface_max_speed = 0.1, progress_s = 2.0, checkpoint_every_s = 0.05;
   int vtk_frames = 4;
   /// Set by a caller that has the implement URDF itself (dem_soil_node: robot_description):
@@ -110,6 +114,9 @@ class SoilBinRun {
   const SoilBinConfig& config() const { return cfg_; }
   const MaterialTable& materials() const { return mat_; }
   const BedInfo& bed() const { return info_; }
+  /// The layers' porosities (asked, poured, reached) and where they were measured.
+  const PouredBed& pouredBed() const { return bed_; }
+  double bedOrderQ6() const { return q6_; }
   double passStart() const { return t_pass0_; }
   double settleTime() const { return settle_time_; }
   size_t strawCount() const { return n_straw_; }
@@ -149,6 +156,10 @@ class SoilBinRun {
   std::unique_ptr<Simulation> sim_;
   BinRotor rotor_;
   BedInfo info_;
+  PouredBed bed_;
+  double q6_ = 0.0, flatness_before_mm_ = 0.0;
+  bool bed_from_cache_ = false;
+  std::string bed_file_;
   int tilled_ = -1, pan_ = -1, tool_ = -1, straw_ = -1, seed_ = -1;
   std::vector<int> tracer_;  ///< by particle id: 0 = the settled tilled layer's top third
   double tilled_top_ = 0.0, tilled_bottom_ = 1e9, mean_surface_ = 0.0, settle_time_ = 0.0, t_pass0_ = 0.0;
@@ -159,6 +170,11 @@ class SoilBinRun {
   std::vector<double> tracer_before_;  ///< tilled-layer soil per box before the pass (kg)
   double surface_straw_before_ = 0.0;
   std::vector<double> tracerMassInBoxes() const;
+  /// Everything after the bed is poured (or restored from the cache): Q6, bonds, tracers,
+  /// straw, the surface before, the boxes, the rotor and the open entry.
+  void prepareOnBed(Simulation& sim);
+  /// The worked strip's transverse lines of `h` into r.profiles, profile_x and profile_y.
+  void linesOf(const Heightmap& h, SoilBinResults& r) const;
 };
 
 /// Writes a heightmap as x_m,y_m,z_m rows (empty cells blank).

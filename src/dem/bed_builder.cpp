@@ -1,0 +1,371 @@
+#include "agri_machine_stack/dem/bed_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+namespace agri_machine_stack {
+namespace dem {
+namespace {
+
+double meanCube(double a, double b) {
+  // E[r^3] for r uniform in [a, b] = (b^4 - a^4) / (4 (b - a)).
+  return b > a ? (std::pow(b, 4) - std::pow(a, 4)) / (4 * (b - a)) : a * a * a;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+bool inList(const std::vector<int>& l, int s) {
+  return std::find(l.begin(), l.end(), s) != l.end();
+}
+
+/// Random sequential addition of n spheres (radii uniform in [rmin, rmax]) into the box, no
+/// two overlapping; the box grows upwards by a diameter whenever 2000 tries in a row fail.
+void insertRandom(Simulation& sim, size_t n, double rmin, double rmax, Box region, int species,
+                  std::mt19937_64& rng) {
+  const double cell = 2.0 * rmax;
+  const int nx = std::max(1, static_cast<int>((region.x1 - region.x0) / cell));
+  const int ny = std::max(1, static_cast<int>((region.y1 - region.y0) / cell));
+  std::vector<std::vector<std::vector<size_t>>> grid;  // [iz][ix + nx iy] -> indices
+  std::vector<Vec3> c;
+  std::vector<double> r;
+  std::uniform_real_distribution<double> u01(0.0, 1.0), ur(rmin, rmax);
+  const double density = sim.materials().species(species).density;
+  auto cellOf = [&](const Vec3& p, int& ix, int& iy, int& iz) {
+    ix = std::clamp(static_cast<int>((p.x() - region.x0) / cell), 0, nx - 1);
+    iy = std::clamp(static_cast<int>((p.y() - region.y0) / cell), 0, ny - 1);
+    iz = std::max(0, static_cast<int>((p.z() - region.z0) / cell));
+  };
+  for (size_t k = 0; k < n; ++k) {
+    const double rk = ur(rng);
+    for (int tries = 0;; ++tries) {
+      if (tries == 2000) {
+        region.z1 += 2.0 * rmax;
+        tries = 0;
+      }
+      const Vec3 p(region.x0 + rk + u01(rng) * (region.x1 - region.x0 - 2 * rk),
+                   region.y0 + rk + u01(rng) * (region.y1 - region.y0 - 2 * rk),
+                   region.z0 + rk + u01(rng) * (region.z1 - region.z0 - 2 * rk));
+      int ix, iy, iz;
+      cellOf(p, ix, iy, iz);
+      bool clear = true;
+      for (int dz = -1; dz <= 1 && clear; ++dz) {
+        const int z = iz + dz;
+        if (z < 0 || z >= static_cast<int>(grid.size())) continue;
+        for (int dy = -1; dy <= 1 && clear; ++dy) {
+          for (int dx = -1; dx <= 1 && clear; ++dx) {
+            const int x = ix + dx, y = iy + dy;
+            if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
+            for (size_t q : grid[z][x + nx * y]) {
+              const double d = rk + r[q];
+              if ((c[q] - p).squaredNorm() < d * d) {
+                clear = false;
+                break;
+              }
+            }
+          }
+        }
+      }
+      if (!clear) continue;
+      if (iz >= static_cast<int>(grid.size()))
+        grid.resize(iz + 1, std::vector<std::vector<size_t>>(nx * ny));
+      grid[iz][ix + nx * iy].push_back(c.size());
+      c.push_back(p);
+      r.push_back(rk);
+      sim.particles().add(p, rk, density, species);
+      break;
+    }
+  }
+}
+
+/// The same materials with every sliding and rolling friction of the given species off.
+MaterialTable withoutFriction(const MaterialTable& m, const std::vector<int>& species) {
+  MaterialTable t;
+  for (size_t i = 0; i < m.count(); ++i) t.addSpecies(m.species(static_cast<int>(i)));
+  for (size_t a = 0; a < m.count(); ++a) {
+    for (size_t b = a; b < m.count(); ++b) {
+      Interaction in = m.interaction(static_cast<int>(a), static_cast<int>(b));
+      if (inList(species, static_cast<int>(a)) || inList(species, static_cast<int>(b))) {
+        in.friction = 0.0;
+        in.rolling_friction = 0.0;
+      }
+      t.setInteraction(static_cast<int>(a), static_cast<int>(b), in);
+    }
+  }
+  return t;
+}
+
+/// Mean height of the top of the given species over the box's x-y extent (point probes on a
+/// grid of one radius).
+double meanTop(const Simulation& sim, const Box& b, const std::vector<int>& species, double step) {
+  const Heightmap h = surfaceHeightmap(sim, b.x0, b.x1, b.y0, b.y1, step, species);
+  double s = 0.0;
+  for (double v : h.height) s += v;
+  return h.height.empty() ? 0.0 : s / static_cast<double>(h.height.size());
+}
+
+}  // namespace
+
+void addBinWalls(Simulation& sim, const BedSpec& s, int wall) {
+  sim.addWall({Vec3::Zero(), Vec3::UnitZ(), wall, Vec3::Zero()});
+  sim.addWall({Vec3::Zero(), Vec3::UnitX(), wall, Vec3::Zero()});
+  sim.addWall({Vec3(s.length, 0, 0), -Vec3::UnitX(), wall, Vec3::Zero()});
+  sim.addWall({Vec3::Zero(), Vec3::UnitY(), wall, Vec3::Zero()});
+  sim.addWall({Vec3(0, s.width, 0), -Vec3::UnitY(), wall, Vec3::Zero()});
+}
+
+double boxPorosity(const Particles& p, const Box& b, const std::vector<int>& species) {
+  const double volume = (b.x1 - b.x0) * (b.y1 - b.y0) * (b.z1 - b.z0);
+  if (!(volume > 0)) throw DemError("porosity: the measuring box is empty");
+  auto cap = [](double r, double h) {  // volume of a cap of height h of a sphere of radius r
+    h = std::clamp(h, 0.0, 2.0 * r);
+    return M_PI * h * h * (3.0 * r - h) / 3.0;
+  };
+  const double lo[3] = {b.x0, b.y0, b.z0}, hi[3] = {b.x1, b.y1, b.z1};
+  double solid = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!inList(species, p.species[i])) continue;
+    const double r = p.radius[i];
+    const double c[3] = {p.x[i], p.y[i], p.z[i]};
+    int cuts = 0;
+    bool outside = false;
+    double v = 4.0 / 3.0 * M_PI * r * r * r;
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] + r <= lo[a] || c[a] - r >= hi[a]) outside = true;
+      const double below = lo[a] - (c[a] - r), above = (c[a] + r) - hi[a];
+      cuts += (below > 0) + (above > 0);
+      v -= cap(r, below) + cap(r, above);
+    }
+    if (outside) continue;
+    if (cuts >= 2) {
+      // Near an edge or corner the caps overlap: integrate the sphere's part inside the box
+      // over a 32^3 midpoint grid of its bounding cube instead.
+      const int n = 32;
+      const double h = 2.0 * r / n;
+      long inside = 0;
+      for (int ix = 0; ix < n; ++ix) {
+        const double x = c[0] - r + (ix + 0.5) * h;
+        if (x < lo[0] || x > hi[0]) continue;
+        for (int iy = 0; iy < n; ++iy) {
+          const double y = c[1] - r + (iy + 0.5) * h;
+          if (y < lo[1] || y > hi[1]) continue;
+          for (int iz = 0; iz < n; ++iz) {
+            const double z = c[2] - r + (iz + 0.5) * h;
+            if (z < lo[2] || z > hi[2]) continue;
+            const double dx = x - c[0], dy = y - c[1], dz = z - c[2];
+            inside += dx * dx + dy * dy + dz * dz < r * r;
+          }
+        }
+      }
+      v = static_cast<double>(inside) * h * h * h;
+    }
+    solid += std::max(0.0, v);
+  }
+  return 1.0 - solid / volume;
+}
+
+double bondOrderQ6(const Particles& p, const Box& region, const std::vector<int>& species,
+                   double cutoff) {
+  std::vector<size_t> in;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (inList(species, p.species[i]) && region.contains(p.position(i))) in.push_back(i);
+  }
+  // Neighbours among all particles of the species (those just outside the region count as
+  // neighbours of the ones inside), found on a grid of the cut-off.
+  double lo[3] = {1e300, 1e300, 1e300};
+  std::vector<size_t> all;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!inList(species, p.species[i])) continue;
+    all.push_back(i);
+    lo[0] = std::min(lo[0], p.x[i]);
+    lo[1] = std::min(lo[1], p.y[i]);
+    lo[2] = std::min(lo[2], p.z[i]);
+  }
+  auto key = [&](double x, double y, double z) {
+    const long a = static_cast<long>((x - lo[0]) / cutoff),
+               b = static_cast<long>((y - lo[1]) / cutoff),
+               c = static_cast<long>((z - lo[2]) / cutoff);
+    return (a << 42) ^ (b << 21) ^ c;
+  };
+  std::unordered_map<long, std::vector<size_t>> grid;
+  for (size_t i : all) grid[key(p.x[i], p.y[i], p.z[i])].push_back(i);
+  std::complex<double> sum[7];
+  double bonds = 0.0;
+  for (size_t i : in) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it =
+              grid.find(key(p.x[i] + dx * cutoff, p.y[i] + dy * cutoff, p.z[i] + dz * cutoff));
+          if (it == grid.end()) continue;
+          for (size_t j : it->second) {
+            if (j == i) continue;
+            const Vec3 d = p.position(j) - p.position(i);
+            const double n = d.norm();
+            if (n >= cutoff || n <= 0) continue;
+            const double theta = std::acos(std::clamp(d.z() / n, -1.0, 1.0));
+            const double phi = std::atan2(d.y(), d.x());
+            for (unsigned m = 0; m <= 6; ++m) {
+              sum[m] += std::sph_legendre(6, m, theta) * std::polar(1.0, m * phi);
+            }
+            bonds += 1.0;
+          }
+        }
+      }
+    }
+  }
+  if (bonds == 0) return 0.0;
+  // Y6,-m = (-1)^m conj(Y6m): the negative orders add the same squared magnitudes.
+  double s = std::norm(sum[0]);
+  for (int m = 1; m <= 6; ++m) s += 2.0 * std::norm(sum[m]);
+  return std::sqrt(4.0 * M_PI / 13.0 * s) / bonds;
+}
+
+PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wall,
+                  const PourOptions& opt) {
+  if (!(s.length > 0 && s.width > 0 && s.tilled_depth > 0 && s.pan_depth >= 0 && s.radius_min > 0 &&
+        s.radius_max >= s.radius_min)) {
+    throw DemError(
+        "bed: length, width, tilled_depth, radius_min must be > 0, pan_depth >= 0, radius_max >= "
+        "radius_min");
+  }
+  if (!(s.tilled_porosity > 0 && s.tilled_porosity < 1)) {
+    throw DemError("bed.tilled_porosity = " + fmt(s.tilled_porosity) + " must lie in (0, 1)");
+  }
+  if (!(s.pan_porosity > 0 && s.pan_porosity < 1)) {
+    throw DemError("bed.pan_porosity = " + fmt(s.pan_porosity) + " must lie in (0, 1)");
+  }
+  if (!(opt.insert_fraction > 0 && opt.insert_fraction < 0.35)) {
+    throw DemError(
+        "bed: insertion solid fraction must lie in (0, 0.35) (random addition jams near 0.38)");
+  }
+  const double d = 2.0 * s.radius_max;
+  const double wall_gap = 2.0 * d;  // the interior keeps 2 diameters from the walls
+  if (s.length < 2 * wall_gap + d || s.width < 2 * wall_gap + d) {
+    throw DemError(
+        "bed: length and width must exceed 4 diameters + 1 (the porosity is measured 2 diameters "
+        "from the walls)");
+  }
+  addBinWalls(sim, s, wall);
+  std::mt19937_64 rng(s.seed);
+  const double vmean = 4.0 / 3.0 * M_PI * meanCube(s.radius_min, s.radius_max);
+  PouredBed out;
+  out.info.first = sim.particles().size();
+  const std::vector<int> soil{tilled, pan};
+  const double t_start = sim.time();
+
+  auto settleOrWarn = [&](Simulation& at, const char* name) {
+    if (settle(at, opt.settle_ke, opt.settle_max) >= opt.settle_max - 0.5 * at.dt()) {
+      std::cerr << "[dem] warning: the " << name
+                << " layer has not settled within settle.max_time = " << opt.settle_max
+                << " s (mean kinetic energy " << fmt(at.kineticEnergy() / at.particles().size())
+                << " J per particle, settle.ke_per_particle = " << opt.settle_ke << " J)\n";
+    }
+  };
+  auto layer = [&](double depth, double porosity, int species, double bottom, const char* name,
+                   const char* key, LayerPorosity& rep) {
+    rep.asked = porosity;
+    const double area = s.length * s.width;
+    const auto n = static_cast<size_t>(std::llround((1.0 - porosity) * area * depth / vmean));
+    double top = bottom;
+    for (size_t i = 0; i < sim.particles().size(); ++i)
+      top = std::max(top, sim.particles().z[i] + sim.particles().radius[i]);
+    const double height = (1.0 - porosity) * depth / opt.insert_fraction;
+    insertRandom(sim, n, s.radius_min, s.radius_max,
+                 {0, s.length, 0, s.width, top + 1e-4, top + 1e-4 + height}, species, rng);
+    // A poured particle may fall freely from the top of the insertion region (and a rebound
+    // is slower): the blow-up limit is raised to twice that speed while the layer pours.
+    double zmax = 0.0;
+    for (size_t i = 0; i < sim.particles().size(); ++i) zmax = std::max(zmax, sim.particles().z[i]);
+    const double limit = sim.options().max_speed;
+    sim.setMaxSpeed(std::max(limit, 2.0 * std::sqrt(2.0 * sim.options().gravity.norm() * zmax)));
+    sim.initialise();
+    settleOrWarn(sim, name);
+    const double step = s.radius_min;
+    Box in{wall_gap, s.length - wall_gap, wall_gap, s.width - wall_gap, 0, 0};
+    // The interior: 2 diameters from the walls and the floor, 1 from the layer below and
+    // from the layer's mean top. NaN when that leaves less than a diameter.
+    auto measure = [&](const Simulation& at) {
+      in.z0 = bottom > 0 ? bottom + d : wall_gap;
+      in.z1 = meanTop(at, in, soil, step) - d;
+      if (!(in.z1 >= in.z0 + d)) return std::nan("");
+      return boxPorosity(at.particles(), in, soil);
+    };
+    rep.poured = rep.reached = measure(sim);
+    if (std::isnan(rep.poured)) {
+      std::cerr << "[dem] warning: " << key << ": the " << name << " layer (" << fmt(depth)
+                << " m) is too thin to measure its porosity (its interior keeps 2 diameters from "
+                   "the walls and "
+                << "floor, 1 from the layer below and the surface, and must be 1 diameter thick): "
+                   "poured as it "
+                << "falls, not compacted, porosity not reported\n";
+      rep.interior = in;
+      sim.setMaxSpeed(limit);
+      return meanTop(sim, in, soil, step);
+    }
+    std::cerr << "[dem] " << name << " layer poured: porosity " << fmt(rep.poured) << " (asked "
+              << fmt(porosity) << ")\n";
+    if (rep.poured < porosity - opt.tolerance) {
+      throw DemError(
+          std::string(key) + " = " + fmt(porosity) + " cannot be reached: the " + name +
+          " layer pours to porosity " + fmt(rep.poured) +
+          " with its friction, and a bed is only compacted, never loosened (ask for at least " +
+          fmt(rep.poured - opt.tolerance) + ")");
+    }
+    if (rep.poured > porosity + 0.5 * opt.tolerance) {
+      // Compact: friction off (the particles slide into a denser packing under gravity)
+      // until the asked porosity, then friction back on.
+      SimulationOptions o = sim.options();
+      o.dt = sim.dt();
+      Simulation loose(withoutFriction(sim.materials(), {species}), o);
+      for (const auto& w : sim.walls()) loose.addWall(w);
+      loose.particles() = sim.particles();
+      loose.initialise();
+      const long check = std::max(1L, static_cast<long>(0.002 / sim.dt()));
+      double elapsed = 0.0;
+      double now = rep.poured;
+      while (now > porosity && elapsed < opt.compact_max) {
+        loose.run(check);
+        elapsed += check * sim.dt();
+        now = measure(loose);
+        if (std::isnan(now)) break;
+      }
+      sim.restore(loose.particles(), {}, sim.time() + elapsed,
+                  sim.stepCount() + static_cast<long>(elapsed / sim.dt()), sim.dt());
+      settleOrWarn(sim, name);
+      rep.reached = measure(sim);
+      rep.compacted = true;
+      std::cerr << "[dem] " << name << " layer compacted: porosity " << fmt(rep.reached) << "\n";
+    }
+    if (!(std::abs(rep.reached - porosity) <= opt.tolerance)) {
+      throw DemError(std::string(key) + " = " + fmt(porosity) + " cannot be reached: the " + name +
+                     " layer reached porosity " + fmt(rep.reached) +
+                     (rep.compacted ? " after compaction" : "") + ", more than " +
+                     fmt(100 * opt.tolerance) + " points away");
+    }
+    rep.interior = in;
+    sim.setMaxSpeed(limit);
+    return in.z1 + d;  // the layer's mean top
+  };
+  double pan_top = 0.0;
+  if (s.pan_depth > 0)
+    pan_top = layer(s.pan_depth, s.pan_porosity, pan, 0.0, "pan", "bed.pan_porosity", out.pan);
+  layer(s.tilled_depth, s.tilled_porosity, tilled, pan_top, "tilled", "bed.tilled_porosity",
+        out.tilled);
+  out.info.count = sim.particles().size() - out.info.first;
+  out.info.generated_porosity_tilled = out.tilled.reached;
+  out.info.generated_porosity_pan = out.pan.reached;
+  out.pour_s = sim.time() - t_start;
+  return out;
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
