@@ -1,6 +1,6 @@
 # Reduced VRT soil bin (spec section 5) for `agri dem run`: one vertical rotor through a
 # short bin with straw. Units SI. Departures from the study (for minutes of run time on 2
-# cores): bin 0.55 x 0.45 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 45 mm instead of
+# cores): bin 0.55 x 0.45 m instead of 5 x 2.5 m, tilled layer 60 mm and pan 50 mm instead of
 # 150 / 350 mm, blade depth 50 mm, 5 cm straw only.
 materials: materials_vrt.yaml   # material set, relative to this file (required)
 seed: 1                         # RNG seed of the bed and straw, default 1
@@ -8,7 +8,7 @@ bed:
   length: 0.55                  # m along travel, default 0.4
   width: 0.45                   # m, default 0.25: the 250 mm strip plus 100 mm each side, so straw and soil thrown out of the strip land outside it
   tilled_depth: 0.06            # m, default 0.15
-  pan_depth: 0.045              # m, default 0.03: the thinnest pan whose porosity can be measured (its interior keeps 2 diameters from the floor and 1 from the tilled layer)
+  pan_depth: 0.05               # m, default 0.03: deep enough to measure the pan's porosity (its interior keeps 2 diameters from the floor and 1 from the tilled layer)
   radius_min: 0.0045            # m, default 0.0045
   radius_max: 0.0055            # m, default 0.0055
   tilled_porosity: 0.5          # 1, default 0.5: reached within 1.5 points over the layer's interior (poured; the run stops when it cannot be)

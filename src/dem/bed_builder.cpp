@@ -304,7 +304,7 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
       std::cerr << "[dem] warning: " << key << ": the " << name << " layer (" << fmt(depth)
                 << " m) is too thin to measure its porosity (its interior keeps 2 diameters from "
                    "the walls and "
-                << "floor, 1 from the layer below and the surface, and must be 1 diameter thick): "
+                << "floor, 1 from the layer below and the surface, and must be a diameter thick): "
                    "poured as it "
                 << "falls, not compacted, porosity not reported\n";
       rep.interior = in;
@@ -317,8 +317,8 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
       throw DemError(
           std::string(key) + " = " + fmt(porosity) + " cannot be reached: the " + name +
           " layer pours to porosity " + fmt(rep.poured) +
-          " with its friction, and a bed is only compacted, never loosened (ask for at least " +
-          fmt(rep.poured - opt.tolerance) + ")");
+          " with its friction, and a bed is only compacted, never loosened (ask for at most " +
+          fmt(rep.poured + opt.tolerance) + ")");
     }
     if (rep.poured > porosity + 0.5 * opt.tolerance) {
       // Compact: friction off (the particles slide into a denser packing under gravity)
@@ -344,6 +344,11 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
       rep.reached = measure(sim);
       rep.compacted = true;
       std::cerr << "[dem] " << name << " layer compacted: porosity " << fmt(rep.reached) << "\n";
+    }
+    if (std::isnan(rep.reached)) {
+      throw DemError(std::string(key) + " = " + fmt(porosity) + ": the " + name + " layer (" + fmt(depth) +
+                     " m) compacted too thin to measure its porosity over its interior (2 diameters from the floor "
+                     "and walls, 1 from the layer below and the surface): make it deeper");
     }
     if (!(std::abs(rep.reached - porosity) <= opt.tolerance)) {
       throw DemError(std::string(key) + " = " + fmt(porosity) + " cannot be reached: the " + name +

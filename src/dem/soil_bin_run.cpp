@@ -541,7 +541,9 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
 void writeHeightmapCsv(const Heightmap& h, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw DemError(path + ": cannot write");
-  f << "# surface height (m): the highest soil particle top (z + r) whose centre lies in the cell, soil in flight (after the pass: faster than output.surface_max_speed) left out; empty cells blank\n";
+  f << "# surface height (m) as a profilometer sees it: where a vertical probe through the cell's centre first meets a "
+       "soil particle (ray-sphere), soil in flight (after the pass: faster than output.surface_max_speed) left out; a "
+       "probe that meets none stops on the floor (0)\n";
   f << "x_m,y_m,z_m\n";
   for (int j = 0; j < h.ny; ++j) {
     for (int i = 0; i < h.nx; ++i) {

@@ -39,12 +39,13 @@ BladeStatePublisher::BladeStatePublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate_), &BladeStatePublisher::onTimer, this);
 }
 
-bool BladeStatePublisher::jointsAt(double t, std::map<std::string, blades::JointMotion>& out) const {
+bool BladeStatePublisher::jointsAt(double t, std::map<std::string, blades::JointMotion>& out, double& used) const {
   const sensor_msgs::JointState* best = nullptr;
   for (const auto& js : joint_history_) {
     if (js.header.stamp.toSec() <= t + 1e-9) best = &js;
   }
   if (!best) return false;
+  used = best->header.stamp.toSec();
   out = fromJointState(*best);
   const double dt = t - best->header.stamp.toSec();
   for (auto& kv : out) kv.second.angle += kv.second.rate * dt;
@@ -81,6 +82,7 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
       if (odom_queue_.size() < 100) break;
       ++waiting_;
     }
+    forced_ = !ready;
     process(o);
     odom_queue_.pop_front();
   }
@@ -113,9 +115,20 @@ void BladeStatePublisher::process(const nav_msgs::Odometry& odom) {
   }
   last_stamp_ = t;
   std::map<std::string, blades::JointMotion> joints;
-  if (!jointsAt(t, joints)) {
+  double used = t;
+  if (!jointsAt(t, joints, used)) {
     ++waiting_;
     return;  // nothing known about the rotors yet
+  }
+  if (std::abs(used - t) > 1e-6) ++extrapolated_;
+  if (std::abs(used - t) > 1e-6 && forced_) {
+    // Its own joint state never came while 100 odometry messages queued (a loaded machine):
+    // said as a warning. With another joint source, not stamped alike, extrapolating is the
+    // normal way and only the count says it.
+    const std::string what = "blade states extrapolated from an older joint state (none of their own stamp on " +
+                             nh_.resolveName("implement/joint_states") + ")";
+    problems_.note(what);
+    ROS_WARN_THROTTLE(2.0, "blade_state_node: %s: %.3f s from %.3f s", what.c_str(), t, used);
   }
   const blades::ImplementState st = implementStateFromOdometry(odom, ground_z_);
   const blades::BladeStates states = computeBladeStates(implement_, st, joints);
@@ -158,6 +171,7 @@ void BladeStatePublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   stat.add("published", published_);
   stat.add("dropped_inputs", dropped_);
   stat.add("resets", resets_);
+  stat.add("extrapolated", extrapolated_);
   stat.add("timer_missed", health_.missed());
   problems_.clear();
   missed_seen_ = health_.missed();

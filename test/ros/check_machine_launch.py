@@ -2,6 +2,8 @@
 """rostest: a sim_<machine>.launch publishes tf for every blade, blade states consistent with
 tf, implement odometry, the hitch angle and diagnostics, with no NaN anywhere."""
 import math
+import subprocess
+import sys
 import time
 import unittest
 
@@ -9,6 +11,7 @@ import rospy
 import rostest
 import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
+from tf2_msgs.msg import TFMessage
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Float64
 
@@ -20,15 +23,55 @@ class MachineLaunch(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("check_machine_launch")
+        # ~busy_cpus: that many busy-loop processes keep the CPU loaded while the launch runs
+        # (stopped by PID in tearDownClass).
+        cls.busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+                    for _ in range(rospy.get_param("~busy_cpus", 0))]
         cls.blades = Collector("/blade_states", BladeStateArray)
         cls.odom = Collector("/implement/odom", Odometry)
         cls.hitch = Collector("/implement/hitch_angle", Float64)
         cls.diag = Collector("/diagnostics", DiagnosticArray)
         cls.seeding = Collector("/seeding/uniformity", SeedingUniformity)
+        # The buffer is fed here rather than by a TransformListener, so that it holds exactly
+        # the samples recorded: per moving frame, the stamps it was published at.
         cls.buffer = tf2_ros.Buffer(rospy.Duration(30))
-        cls.listener = tf2_ros.TransformListener(cls.buffer)
+        cls.parent = {}
+        cls.samples = {}
+        cls.tf_sub = rospy.Subscriber("/tf", TFMessage, cls.on_tf, queue_size=None)
+        cls.tf_static_sub = rospy.Subscriber("/tf_static", TFMessage, cls.on_tf_static, queue_size=None)
         cls.blades.wait(1, 30)
         time.sleep(rospy.get_param("~observe", 6.0))
+
+    @classmethod
+    def tearDownClass(cls):
+        for p in cls.busy:
+            p.kill()
+            p.wait()
+
+    @classmethod
+    def on_tf(cls, msg):
+        for t in msg.transforms:
+            cls.parent[t.child_frame_id] = t.header.frame_id
+            cls.samples.setdefault(t.child_frame_id, set()).add(t.header.stamp.to_nsec())
+            cls.buffer.set_transform(t, "check_machine_launch")
+
+    @classmethod
+    def on_tf_static(cls, msg):
+        for t in msg.transforms:
+            cls.parent[t.child_frame_id] = t.header.frame_id
+            cls.buffer.set_transform_static(t, "check_machine_launch")
+
+    def sampled_at(self, frame, stamp):
+        """True when every moving frame from `frame` up to odom has a tf sample of its own at
+        `stamp`: tf interpolates between samples, and a rotor turning more than half a turn
+        between two is interpolated the short way round (issue: blade states against tf under
+        load), so only such stamps can be compared."""
+        ns = stamp.to_nsec()
+        while frame in self.parent and frame != "odom":
+            if frame in self.samples and ns not in self.samples[frame]:
+                return False
+            frame = self.parent[frame]
+        return True
 
     def test_counts(self):
         self.assertTrue(self.blades.msgs, "no /blade_states")
@@ -43,9 +86,12 @@ class MachineLaunch(unittest.TestCase):
                 self.assertEqual(nan_fields(m), [], f"NaN in {topic.sub.name}")
 
     def test_blade_states_consistent_with_tf(self):
-        checked = 0
-        for m in self.blades.msgs[len(self.blades.msgs) // 2::25]:
+        checked = skipped = 0
+        for m in self.blades.msgs[len(self.blades.msgs) // 2::5]:
             for b in m.blades[:: max(1, len(m.blades) // 6)]:
+                if not self.sampled_at(b.blade, m.header.stamp):
+                    skipped += 1
+                    continue
                 try:
                     t = self.buffer.lookup_transform("odom", b.blade, m.header.stamp, rospy.Duration(1.0))
                 except tf2_ros.TransformException as e:
@@ -55,7 +101,7 @@ class MachineLaunch(unittest.TestCase):
                                                   b.tip_position_odom.z))
                 self.assertLess(err, 1e-5, f"{b.blade} differs from tf by {err} m")
                 checked += 1
-        self.assertGreater(checked, 5)
+        self.assertGreater(checked, 5, f"{skipped} blade states had no tf sample of their own stamp")
 
     def test_tf_chain(self):
         for parent, child in (("odom", "base_link"), ("base_link", rospy.get_param("~hitch_link")),

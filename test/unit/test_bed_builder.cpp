@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <regex>
 
 #include "agri_machine_stack/dem/bed_builder.hpp"
 #include "agri_machine_stack/dem/materials_yaml.hpp"
@@ -120,6 +121,10 @@ TEST(BedBuilder, AnUnreachablePorosityStopsNamingTheLayerAndBothValues) {
   const std::string e = pourError(smallBed(0.60));
   EXPECT_NE(e.find("bed.tilled_porosity = 0.6 cannot be reached"), std::string::npos) << e;
   EXPECT_NE(e.find("pours to porosity 0.4"), std::string::npos) << e;
+  // It says the largest porosity that can be asked: the poured one plus the 1.5 points.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(e, m, std::regex("pours to porosity ([0-9.]+) .*ask for at most ([0-9.]+)\\)"))) << e;
+  EXPECT_NEAR(std::stod(m[2]), std::stod(m[1]) + 0.015, 1e-3) << e;
 }
 
 TEST(BedBuilder, BadInputNamesTheKeyBeforeAnyPour) {

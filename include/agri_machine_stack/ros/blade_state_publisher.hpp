@@ -27,8 +27,9 @@ class BladeStatePublisher {
  private:
   void onTimer(const ros::TimerEvent& e);
   void process(const nav_msgs::Odometry& odom);
-  /// Joint motions at time t, extrapolated from the newest joint state not after t.
-  bool jointsAt(double t, std::map<std::string, blades::JointMotion>& out) const;
+  /// Joint motions at time t, extrapolated from the newest joint state not after t; `used`
+  /// gets that joint state's stamp (t itself when a joint state of stamp t is there).
+  bool jointsAt(double t, std::map<std::string, blades::JointMotion>& out, double& used) const;
   void publishMarkers(const ros::Time& stamp, const blades::BladeStates& states,
                       const std::map<std::string, blades::JointMotion>& joints);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -51,6 +52,10 @@ class BladeStatePublisher {
   long waiting_ = 0;
   long dropped_ = 0;
   long resets_ = 0;
+  /// Blade states not computed from the joint state of their own stamp (it never came, or
+  /// came too late): extrapolated from an older one by rate x dt.
+  long extrapolated_ = 0;
+  bool forced_ = false;  ///< the odometry in process() went on without waiting for its joint state
   long missed_seen_ = 0;
   ProblemWindow problems_;  ///< since the last diagnostics update
   TimerHealth health_;
