@@ -8,10 +8,12 @@
 # strength 166 kPa in tension and shear = the heavy clay's shear strength [sigma]); the
 # knives are the URDF's straight 70 x 10 x 20 mm chisels whose edge ends at R (the 150 deg
 # bend is not modelled); a fixed time step of 40 us (the bonds' own period is 2.3 ms).
+# Porosities CHOSEN: the PLOW clay pours to about 0.41 (tilled 0.42: as poured; pan 0.40:
+# compacted); the CULT study prints none.
 materials: materials_plow.yaml
 seed: 1
 bed: {length: 0.75, width: 0.6, tilled_depth: 0.06, pan_depth: 0.02, radius_min: 0.0045, radius_max: 0.0055,
-      tilled_porosity: 0.5, pan_porosity: 0.4}
+      tilled_porosity: 0.42, pan_porosity: 0.4}
 settle: {ke_per_particle: 1.0e-8, max_time: 0.2}
 bonds: {species: [tilled, pan], gap: 0.0005, normal_stiffness: 1.0e8, shear_stiffness: 5.0e7, critical_normal: 1.66e5,
         critical_shear: 1.66e5, radius_ratio: 1.0}

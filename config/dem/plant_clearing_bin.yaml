@@ -8,10 +8,12 @@
 # (CHOSEN: the study gives no tooth depth); the spreading plates are not modelled (the URDF
 # has teeth only); a fixed time step of 20 us (the teeth move at 24 m/s: the Rayleigh step of
 # the soft soil, G = 1 MPa, would let a tooth travel 3 mm a step).
+# Porosities CHOSEN: the PLANT study prints none; this soil pours to about 0.45 (tilled 0.45:
+# as poured; pan 0.40: compacted).
 materials: materials_plant.yaml
 seed: 1
 bed: {length: 1.1, width: 0.5, tilled_depth: 0.04, pan_depth: 0.01, radius_min: 0.0045, radius_max: 0.0055,
-      tilled_porosity: 0.5, pan_porosity: 0.4}
+      tilled_porosity: 0.45, pan_porosity: 0.4}
 settle: {ke_per_particle: 1.0e-8, max_time: 0.2, straw_time: 0.06}
 straw: {mass_per_area: 0.74962, lengths: [0.10], diameter: 0.008}
 tool: {urdf: ../../urdf/plant.urdf, rotor: rotor_clear_1, rpm: 625, speed: 2.75, depth: 0.02, start_x: -0.40, y: 0.25}

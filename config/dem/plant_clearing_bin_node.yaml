@@ -15,10 +15,12 @@
 # soybean DEM contact parameters) dropped onto the cleared surface from rest (the opener's
 # furrow and the covering are not modelled), the planter at the clearing optimum's 9.9 km/h
 # rather than the 7.2 km/h of the seeding field test.
+# Porosities CHOSEN: the PLANT study prints none; this soil pours to about 0.45 (tilled 0.45:
+# as poured; pan 0.40: compacted).
 materials: materials_plant.yaml
 seed: 1
 bed: {length: 1.1, width: 0.5, tilled_depth: 0.04, pan_depth: 0.01, radius_min: 0.0045, radius_max: 0.0055,
-      tilled_porosity: 0.5, pan_porosity: 0.4}
+      tilled_porosity: 0.45, pan_porosity: 0.4}
 settle: {ke_per_particle: 1.0e-8, max_time: 0.2, straw_time: 0.06}
 straw: {mass_per_area: 0.74962, lengths: [0.10], diameter: 0.008}
 tool:

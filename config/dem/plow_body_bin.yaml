@@ -13,10 +13,12 @@
 # coulter; straw the VRT study's 749.62 g/m^2 of 10 cm straws (CHOSEN: the PLOW study prints no
 # straw load); the burial boxes span the two bodies' furrows, 0.15-0.45 m across the bin (the
 # second body's slice turned into the first one's furrow).
+# Porosities CHOSEN: the PLOW study pours its bed by gravity deposition and prints none; this
+# soil pours to about 0.41 (tilled 0.42: as poured; pan 0.40: compacted).
 materials: materials_plow.yaml
 seed: 1
 bed: {length: 0.9, width: 0.65, tilled_depth: 0.075, pan_depth: 0.05, radius_min: 0.0045, radius_max: 0.0055,
-      tilled_porosity: 0.5, pan_porosity: 0.4}
+      tilled_porosity: 0.42, pan_porosity: 0.4}
 settle: {ke_per_particle: 1.0e-8, max_time: 0.25, straw_time: 0.08}
 straw: {mass_per_area: 0.74962, lengths: [0.10], diameter: 0.01}
 tool: {plough: {theta: 12, delta_theta: 11, scale: 0.5, bodies: 2}, speed: 1.1, depth: 0.105, start_x: -0.25, y: 0.3}

@@ -25,10 +25,12 @@ class BagReplay(unittest.TestCase):
         self.assertGreater(len(rec.msgs), 100)
         by_stamp = {m.header.stamp: m for m in new.msgs}
         matched = 0
-        for r in rec.msgs:
+        first = None
+        for k, r in enumerate(rec.msgs):
             n = by_stamp.get(r.header.stamp)
             if n is None:
                 continue
+            first = k if first is None else first
             matched += 1
             self.assertEqual(len(n.blades), len(r.blades))
             for a, b in zip(r.blades, n.blades):
@@ -40,9 +42,14 @@ class BagReplay(unittest.TestCase):
             for a, b in zip(r.rotors, n.rotors):
                 self.assertAlmostEqual(a.cutting_pitch, b.cutting_pitch, delta=1e-9)
                 self.assertEqual(a.speed_ratio_infinite, b.speed_ratio_infinite)
-        # Every recorded state but the very first ones (before the replayed node started)
-        # must come back.
-        self.assertGreater(matched, 0.95 * len(rec.msgs), f"{matched} of {len(rec.msgs)} matched")
+        # The replayed nodes may come up after the bag has begun (later on a loaded machine:
+        # ctest -j5 lost the first 21 of 311). Once the first state comes back, 99 % of the
+        # later ones must: live replay at real-time rate under ctest -j5 lost 1 of 289 (issue
+        # "Field-trial replay that loses nothing" is about reading the bag without loss).
+        self.assertIsNotNone(first, "no recorded state came back")
+        self.assertLess(first, 0.25 * len(rec.msgs), f"the first state came back only at {first} of {len(rec.msgs)}")
+        after = len(rec.msgs) - first
+        self.assertGreaterEqual(matched, 0.99 * after, f"{matched} of the {after} states after the first one came back")
 
 
 if __name__ == "__main__":
