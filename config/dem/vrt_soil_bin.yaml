@@ -48,6 +48,7 @@ timestep:
 #   active, update_every (steps); off when absent (see bench/README.md for its error)
 output:
   dir: results/dem/vrt          # default results/dem
+  # bed_cache: off               # folder of the poured-bed cache, or off; default $AGRI_BED_CACHE, else ~/.cache/agri_machine_stack/beds
   heightmap_cell: 0.01          # m, default 0.01
   surface_max_speed: 0.1        # m/s, default 0.1: soil faster than this after landing is in flight, not surface
   vtk_frames: 4                 # default 4 during the pass, plus the final frame

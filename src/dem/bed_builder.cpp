@@ -7,6 +7,8 @@
 #include <random>
 #include <sstream>
 
+#include "agri_machine_stack/dem/neighbor_list.hpp"
+
 namespace agri_machine_stack {
 namespace dem {
 namespace {
@@ -174,53 +176,29 @@ double boxPorosity(const Particles& p, const Box& b, const std::vector<int>& spe
 
 double bondOrderQ6(const Particles& p, const Box& region, const std::vector<int>& species,
                    double cutoff) {
-  std::vector<size_t> in;
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (inList(species, p.species[i]) && region.contains(p.position(i))) in.push_back(i);
-  }
-  // Neighbours among all particles of the species (those just outside the region count as
-  // neighbours of the ones inside), found on a grid of the cut-off.
-  double lo[3] = {1e300, 1e300, 1e300};
-  std::vector<size_t> all;
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (!inList(species, p.species[i])) continue;
-    all.push_back(i);
-    lo[0] = std::min(lo[0], p.x[i]);
-    lo[1] = std::min(lo[1], p.y[i]);
-    lo[2] = std::min(lo[2], p.z[i]);
-  }
-  auto key = [&](double x, double y, double z) {
-    const long a = static_cast<long>((x - lo[0]) / cutoff),
-               b = static_cast<long>((y - lo[1]) / cutoff),
-               c = static_cast<long>((z - lo[2]) / cutoff);
-    return (a << 42) ^ (b << 21) ^ c;
-  };
-  std::unordered_map<long, std::vector<size_t>> grid;
-  for (size_t i : all) grid[key(p.x[i], p.y[i], p.z[i])].push_back(i);
+  // Every pair closer than `cutoff` between centres, from the engine's neighbour search
+  // (pairs within r_i + r_j + skin, the skin chosen to reach the cut-off for the smallest
+  // spheres). Y6m(-r) = Y6m(r), so a pair adds the same bond to each end inside the region.
+  double rmin = 1e300;
+  for (size_t i = 0; i < p.size(); ++i) rmin = std::min(rmin, p.radius[i]);
+  if (p.size() < 2 || !(cutoff > 2.0 * rmin)) return 0.0;
+  NeighborList nl(cutoff - 2.0 * rmin);
+  nl.build(p);
   std::complex<double> sum[7];
   double bonds = 0.0;
-  for (size_t i : in) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it =
-              grid.find(key(p.x[i] + dx * cutoff, p.y[i] + dy * cutoff, p.z[i] + dz * cutoff));
-          if (it == grid.end()) continue;
-          for (size_t j : it->second) {
-            if (j == i) continue;
-            const Vec3 d = p.position(j) - p.position(i);
-            const double n = d.norm();
-            if (n >= cutoff || n <= 0) continue;
-            const double theta = std::acos(std::clamp(d.z() / n, -1.0, 1.0));
-            const double phi = std::atan2(d.y(), d.x());
-            for (unsigned m = 0; m <= 6; ++m) {
-              sum[m] += std::sph_legendre(6, m, theta) * std::polar(1.0, m * phi);
-            }
-            bonds += 1.0;
-          }
-        }
-      }
-    }
+  for (const auto& [i, j] : nl.pairs()) {
+    if (!inList(species, p.species[i]) || !inList(species, p.species[j])) continue;
+    const Vec3 d = p.position(j) - p.position(i);
+    const double n = d.norm();
+    if (n >= cutoff || n <= 0) continue;
+    const double ends =
+        (region.contains(p.position(i)) ? 1.0 : 0.0) + (region.contains(p.position(j)) ? 1.0 : 0.0);
+    if (ends == 0) continue;
+    const double theta = std::acos(std::clamp(d.z() / n, -1.0, 1.0));
+    const double phi = std::atan2(d.y(), d.x());
+    for (unsigned m = 0; m <= 6; ++m)
+      sum[m] += ends * std::sph_legendre(6, m, theta) * std::polar(1.0, m * phi);
+    bonds += ends;
   }
   if (bonds == 0) return 0.0;
   // Y6,-m = (-1)^m conj(Y6m): the negative orders add the same squared magnitudes.
@@ -346,8 +324,10 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
       std::cerr << "[dem] " << name << " layer compacted: porosity " << fmt(rep.reached) << "\n";
     }
     if (std::isnan(rep.reached)) {
-      throw DemError(std::string(key) + " = " + fmt(porosity) + ": the " + name + " layer (" + fmt(depth) +
-                     " m) compacted too thin to measure its porosity over its interior (2 diameters from the floor "
+      throw DemError(std::string(key) + " = " + fmt(porosity) + ": the " + name + " layer (" +
+                     fmt(depth) +
+                     " m) compacted too thin to measure its porosity over its interior (2 "
+                     "diameters from the floor "
                      "and walls, 1 from the layer below and the surface): make it deeper");
     }
     if (!(std::abs(rep.reached - porosity) <= opt.tolerance)) {
@@ -366,8 +346,6 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
   layer(s.tilled_depth, s.tilled_porosity, tilled, pan_top, "tilled", "bed.tilled_porosity",
         out.tilled);
   out.info.count = sim.particles().size() - out.info.first;
-  out.info.generated_porosity_tilled = out.tilled.reached;
-  out.info.generated_porosity_pan = out.pan.reached;
   out.pour_s = sim.time() - t_start;
   return out;
 }

@@ -40,15 +40,6 @@ LayerPorosity layerOf(const nlohmann::json& j) {
   return l;
 }
 
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ULL;
-  for (char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 }  // namespace
 
 BedCache::BedCache(std::string dir) : dir_(std::move(dir)) {
@@ -108,7 +99,7 @@ nlohmann::json BedCache::key(const BedSpec& b, const PourOptions& o, const Mater
 
 std::string BedCache::stem(const nlohmann::json& key) const {
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(key.dump())));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(key.dump())));
   return dir_ + "/bed-" + hex;
 }
 
@@ -146,8 +137,6 @@ std::optional<PouredBed> BedCache::load(const nlohmann::json& key, Simulation& s
   } catch (const DemError& e) {
     return refuse(base + ".ckpt", e.what());
   }
-  bed.info.generated_porosity_tilled = bed.tilled.reached;
-  bed.info.generated_porosity_pan = bed.pan.reached;
   std::cerr << "[dem] bed from the cache: " << base << ".ckpt\n";
   return bed;
 }

@@ -13,15 +13,6 @@ namespace {
 
 const char kMagic[8] = {'A', 'M', 'S', 'D', 'E', 'M', 'C', 'K'};
 
-uint64_t fnv1a(const std::vector<char>& d) {
-  uint64_t h = 1469598103934665603ULL;
-  for (char c : d) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 struct Writer {
   std::vector<char> buf;
   template <class T>
@@ -69,6 +60,15 @@ void forEachArray(Particles& p, F f) {
 }
 
 }  // namespace
+
+uint64_t fnv1a64(const char* data, size_t n) {
+  uint64_t h = 1469598103934665603ULL;
+  for (size_t k = 0; k < n; ++k) {
+    h ^= static_cast<unsigned char>(data[k]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
 
 void saveCheckpoint(const Simulation& sim, const std::string& path) {
   Writer w;
@@ -132,7 +132,7 @@ void saveCheckpoint(const Simulation& sim, const std::string& path) {
     f.write(kMagic, sizeof kMagic);
     const uint32_t version = kCheckpointVersion;
     f.write(reinterpret_cast<const char*>(&version), sizeof version);
-    const uint64_t sum = fnv1a(w.buf);
+    const uint64_t sum = fnv1a64(w.buf.data(), w.buf.size());
     const uint64_t len = w.buf.size();
     f.write(reinterpret_cast<const char*>(&len), sizeof len);
     f.write(w.buf.data(), static_cast<std::streamsize>(w.buf.size()));
@@ -161,7 +161,7 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
   const std::vector<char> payload(all.begin() + 20, all.begin() + 20 + static_cast<long>(len));
   uint64_t sum = 0;
   std::memcpy(&sum, all.data() + 20 + len, 8);
-  if (sum != fnv1a(payload)) throw DemError(path + ": checkpoint checksum mismatch (corrupt file)");
+  if (sum != fnv1a64(payload.data(), payload.size())) throw DemError(path + ": checkpoint checksum mismatch (corrupt file)");
   Reader r{payload, 0, path};
   const uint64_t n = r.get<uint64_t>();
   Particles p;

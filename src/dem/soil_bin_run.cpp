@@ -57,6 +57,11 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
   }
 }
 
+/// VRT eq (8) in mm over the transverse lines (0 without any).
+double flatnessMm(const std::vector<std::vector<double>>& profiles) {
+  return profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(profiles);
+}
+
 /// Every straw as the segment between its end spheres' centres (for plots before/after).
 void writeStraw(const Simulation& sim, const std::string& path) {
   std::ofstream f(path);
@@ -324,7 +329,7 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
   {
     SoilBinResults untouched;
     linesOf(before_, untouched);
-    flatness_before_mm_ = untouched.profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(untouched.profiles);
+    flatness_before_mm_ = flatnessMm(untouched.profiles);
   }
   straw_before_ = strawNow();
   tracer_before_ = tracerMassInBoxes();
@@ -447,7 +452,7 @@ SoilBinResults SoilBinRun::measure() const {
   const auto wx = workedX();
   const auto sy = stripY();
   r.flatness_lines = static_cast<int>(r.profiles.size());
-  r.flatness_mm = r.profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(r.profiles);
+  r.flatness_mm = flatnessMm(r.profiles);
   // Tracer-layer masses per box: for each tracer sublayer (0 = the settled tilled layer's
   // top third), its mass in the top, middle and bottom third of the settled tilled layer's
   // depth (anything below its bottom third, into the furrow, counts as bottom). Surface-soil

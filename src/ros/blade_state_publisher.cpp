@@ -82,8 +82,7 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
       if (odom_queue_.size() < 100) break;
       ++waiting_;
     }
-    forced_ = !ready;
-    process(o);
+    process(o, !ready);
     odom_queue_.pop_front();
   }
   while (joint_history_.size() > 2 && odom_queue_.empty() &&
@@ -93,7 +92,7 @@ void BladeStatePublisher::onTimer(const ros::TimerEvent& e) {
   diag_.update();
 }
 
-void BladeStatePublisher::process(const nav_msgs::Odometry& odom) {
+void BladeStatePublisher::process(const nav_msgs::Odometry& odom, bool forced) {
   if (!isFinite(odom)) {
     ++dropped_;
     const std::string what =
@@ -121,7 +120,7 @@ void BladeStatePublisher::process(const nav_msgs::Odometry& odom) {
     return;  // nothing known about the rotors yet
   }
   if (std::abs(used - t) > 1e-6) ++extrapolated_;
-  if (std::abs(used - t) > 1e-6 && forced_) {
+  if (std::abs(used - t) > 1e-6 && forced) {
     // Its own joint state never came while 100 odometry messages queued (a loaded machine):
     // said as a warning. With another joint source, not stamped alike, extrapolating is the
     // normal way and only the count says it.

@@ -12,6 +12,10 @@ namespace dem {
 
 constexpr uint32_t kCheckpointVersion = 2;  // 2: particle ids (sorting by cell), frozen flags
 
+/// FNV-1a 64 of the bytes (the checkpoint's checksum; the bed cache's file names).
+uint64_t fnv1a64(const char* data, size_t n);
+inline uint64_t fnv1a64(const std::string& s) { return fnv1a64(s.data(), s.size()); }
+
 /// Writes atomically (a temporary file renamed into place). Throws DemError.
 void saveCheckpoint(const Simulation& sim, const std::string& path);
 

@@ -23,6 +23,7 @@ struct BedSpec {
 
 struct BedInfo {
   size_t first = 0, count = 0;     ///< particle index range of the bed
+  /// The lattice's porosities (generateBed only; a poured bed's are in PouredBed).
   double generated_porosity_tilled = 0.0;
   double generated_porosity_pan = 0.0;
 };

@@ -26,7 +26,8 @@ class BladeStatePublisher {
 
  private:
   void onTimer(const ros::TimerEvent& e);
-  void process(const nav_msgs::Odometry& odom);
+  /// forced: the odometry goes on without waiting any longer for its own joint state.
+  void process(const nav_msgs::Odometry& odom, bool forced);
   /// Joint motions at time t, extrapolated from the newest joint state not after t; `used`
   /// gets that joint state's stamp (t itself when a joint state of stamp t is there).
   bool jointsAt(double t, std::map<std::string, blades::JointMotion>& out, double& used) const;
@@ -55,7 +56,6 @@ class BladeStatePublisher {
   /// Blade states not computed from the joint state of their own stamp (it never came, or
   /// came too late): extrapolated from an older one by rate x dt.
   long extrapolated_ = 0;
-  bool forced_ = false;  ///< the odometry in process() went on without waiting for its joint state
   long missed_seen_ = 0;
   ProblemWindow problems_;  ///< since the last diagnostics update
   TimerHealth health_;
