@@ -35,7 +35,7 @@ add_message_files(FILES BladeState.msg RotorState.msg BladeStateArray.msg
   OperatingPointRecommendation.msg SeedDrop.msg SpacingFigures.msg RowUniformity.msg
   SeedingUniformity.msg SeedSpacing.msg FertilizerRate.msg StrawCounts.msg SeedbedQuality.msg
   Heightmap.msg ClodSizes.msg ToolPower.msg IsobusSpeed.msg RearHitch.msg RearPto.msg
-  SectionStates.msg)
+  SectionStates.msg ReceivedCounts.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -83,7 +83,7 @@ ams_module(ams_doe
 ams_module(ams_quality
   SOURCES src/quality/seed_spacing.cpp src/quality/trial_report.cpp
           src/quality/seedbed_monitor.cpp src/quality/seedbed_indices.cpp
-          src/quality/seeding_monitor.cpp
+          src/quality/seeding_monitor.cpp src/quality/message_ledger.cpp
   LINK ams_io nlohmann_json::nlohmann_json)
 target_compile_definitions(ams_quality PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ams_module(ams_guidance
@@ -102,7 +102,7 @@ ams_module(ams_dem
           src/dem/soil_bin.cpp src/dem/bed_builder.cpp src/dem/bed_cache.cpp src/dem/soil_tests.cpp
           src/dem/soil_test_shear.cpp src/dem/soil_test_cone.cpp src/dem/soil_bin_run.cpp
           src/dem/bin_rotor.cpp src/dem/tool_pose_follower.cpp src/dem/plough_body.cpp
-          src/dem/seed_placement.cpp src/dem/pass_tracker.cpp
+          src/dem/seed_placement.cpp src/dem/pass_tracker.cpp src/dem/bond_step.cpp
   LINK ams_machine ams_quality nlohmann_json::nlohmann_json yaml-cpp PkgConfig::BULLET
        OpenMP::OpenMP_CXX)
 set(AMS_CORE_LIBRARIES ams_machine ams_blades ams_kinematics ams_io ams_doe ams_quality
@@ -121,6 +121,7 @@ add_library(ams_ros
   src/ros/planter_sim_node.cpp
   src/ros/seedbed_quality_node.cpp
   src/ros/field_trial_report_node.cpp
+  src/ros/trial_bag.cpp
   src/ros/dem_ros_converter.cpp
   src/ros/dem_soil_node.cpp
   src/ros/dem_soil_seeding.cpp

@@ -10,7 +10,7 @@ set(AMS_UNIT_TESTS
   test_parallel_bond test_clump test_tool_mesh test_soil_bin test_bed_builder test_bed_cache
   test_angle_of_repose test_soil_tests test_seedbed_monitor test_trial_report
   test_aog_frame test_aog_session test_nmea test_isobus test_pass_tracker
-  test_slurm_sweep)
+  test_slurm_sweep test_message_ledger test_bond_step)
 # The module of each test that is not a DEM test (test_blade_kinematics checks blades against
 # the kinematics model; test_row_unit_simulator checks the planter with the quality indices).
 set(AMS_TESTS_machine test_machine_description)
@@ -21,7 +21,8 @@ set(AMS_TESTS_io test_csv_table)
 set(AMS_TESTS_doe test_model_terms test_regression test_designs test_desirability
     test_categorical_anova test_fitted_model test_sweep_runner test_scenario
     test_operating_point_advisor test_slurm_sweep)
-set(AMS_TESTS_quality test_seed_spacing test_seedbed_indices test_seeding_monitor
+set(AMS_TESTS_quality test_message_ledger test_seed_spacing test_seedbed_indices
+    test_seeding_monitor
     test_seedbed_monitor test_trial_report test_row_unit_simulator)
 set(AMS_TESTS_planter test_seed_meter)
 set(AMS_TESTS_guidance test_aog_frame test_aog_session test_nmea test_isobus)

@@ -24,6 +24,7 @@
 #include "agri_machine_stack/quality/seedbed_monitor.hpp"
 #include "agri_machine_stack/quality/seeding_monitor.hpp"
 #include "agri_machine_stack/ros/quality_ros_converter.hpp"
+#include "agri_machine_stack/ros/trial_bag.hpp"
 
 namespace agri_machine_stack {
 namespace cli {
@@ -33,18 +34,6 @@ struct ReportOptions {
   std::string bag, implement = "plant", out;
   bool json = false;
 };
-
-/// The bag layout (docs/quality_and_planter.md, "Field-trial bag layout"), soil-bin bags' topics
-/// included.
-const std::map<std::string, std::string> kTopics = {
-    {"/seed_drops", "agri_machine_stack/SeedDrop"},
-    {"/implement/odom", "nav_msgs/Odometry"},
-    {"/ground_speed", "geometry_msgs/TwistStamped"},
-    {"/seedbed/profile_cloud", "sensor_msgs/PointCloud2"},
-    {"/soil/profile", "sensor_msgs/PointCloud2"},
-    {"/seedbed/tillage_depth", "sensor_msgs/Range"},
-    {"/seedbed/straw", "agri_machine_stack/StrawCounts"},
-    {"/soil/straw", "agri_machine_stack/StrawCounts"}};
 
 YAML::Node loadYaml(const std::string& path) {
   try {
@@ -85,6 +74,7 @@ quality::MonitorConfig monitorConfig(const machine::ImplementDescription& impl,
       number(n, "window_spacings", static_cast<double>(c.window_spacings), node));
   c.stop_speed = number(n, "stop_speed", c.stop_speed, node);
   c.blocked_distance = number(n, "blocked_distance", c.blocked_distance, node);
+  c.input_timeout = number(n, "input_timeout", c.input_timeout, node);
   return c;
 }
 
@@ -125,8 +115,8 @@ void bagReport(const ReportOptions& o) {
     std::string found;
     for (const auto* c : all.getConnections()) {
       found += (found.empty() ? "" : ", ") + c->topic + " (" + c->datatype + ")";
-      const auto it = kTopics.find(c->topic);
-      if (it == kTopics.end()) continue;
+      const auto it = ros_wrappers::trialBagTopics().find(c->topic);
+      if (it == ros_wrappers::trialBagTopics().end()) continue;
       if (c->datatype != it->second) {
         throw std::runtime_error(o.bag + ": " + c->topic + " carries " + c->datatype +
                                  ", expected " + it->second);

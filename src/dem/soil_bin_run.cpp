@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "agri_machine_stack/dem/bed_cache.hpp"
+#include "agri_machine_stack/dem/bond_step.hpp"
 #include "agri_machine_stack/quality/seedbed_indices.hpp"
 
 namespace agri_machine_stack {
@@ -243,15 +244,20 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
   return c;
 }
 
-void requireStableBonds(const Simulation& sim, const std::string& materials) {
-  const double period = sim.shortestBondPeriod();
-  if (sim.dt() > 0.1 * period) {
-    std::ostringstream m;
-    m << materials << ": bonds: the stiffest bond's period is " << period << " s, the time step "
-      << sim.dt()
-      << " s is above a tenth of it (lower normal_stiffness or the scenario's timestep.dt)";
+void requireStableBonds(Simulation& sim, const std::string& materials) {
+  const double critical = bondCriticalStep(sim), limit = kBondStepFraction * critical;
+  if (sim.dt() <= limit) return;
+  std::ostringstream m;
+  if (sim.options().dt > 0) {
+    m << materials << ": bonds: the bonded soil's stable step is " << critical
+      << " s (its fastest bond modes, docs/dem_engine.md), and timestep.dt = " << sim.dt()
+      << " s is above half of it: give at most " << limit
+      << " s, or lower the bonds' normal_stiffness / shear_stiffness";
     throw DemError(m.str());
   }
+  std::cerr << "[dem] the bonds set the time step: dt = " << limit << " s, half the bonded soil's "
+            << "stable step " << critical << " s (rayleigh_fraction gave " << sim.dt() << " s)\n";
+  sim.setTimeStep(limit);
 }
 
 void requireToolFromOutside(const SoilBinConfig& cfg) {

@@ -113,7 +113,11 @@ std::vector<MeasuredSpacing> SeedingMonitor::process(double now, bool flush,
   if (speed_.empty()) return out;  // wait for ground speed
   std::stable_sort(pending_.begin(), pending_.end(),
                    [](const Drop& a, const Drop& b) { return a.t < b.t; });
-  const double limit = flush ? 1e300 : now - cfg_.reorder_window;
+  double limit = flush ? 1e300 : now - cfg_.reorder_window;
+  if (!flush) {
+    const double fresh = now - cfg_.input_timeout;
+    if (speed_.back().t >= fresh) limit = std::min(limit, speed_.back().t);
+  }
   size_t used = 0;
   for (; used < pending_.size() && pending_[used].t <= limit; ++used) {
     const Drop d = pending_[used];

@@ -50,6 +50,7 @@ SeedingMonitorNode::SeedingMonitorNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   cfg.window_spacings = static_cast<size_t>(p.number("window_spacings", 100, 2, 1e6));
   cfg.stop_speed = p.number("stop_speed", 0.05, 0.0, 5.0);
   cfg.blocked_distance = p.number("blocked_distance", 2.0, 0.1, 1000.0);
+  cfg.input_timeout = p.number("input_timeout", 5.0, 0.0, 3600.0);
   singulation_alarm_ = p.number("singulation_alarm", 85.0, 0.0, 100.0);
   alarm_min_spacings_ = static_cast<size_t>(p.number("alarm_min_spacings", 20, 1, 1e6));
   const double rate = p.number("rate", 2.0, 0.1, 100.0);
@@ -58,22 +59,34 @@ SeedingMonitorNode::SeedingMonitorNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   for (const auto& r : cfg.rows) row_ids.push_back(r.row);
   row_sections_ = rowSections(p, row_ids);
   health_ = TimerHealth(rate);
-  subs_.push_back(nh_.subscribe<SeedDrop>("seed_drops", 1000, [this](const SeedDrop::ConstPtr& m) {
-    drops_.push_back({static_cast<int>(m->row), m->sensor_time.toSec()});
-  }));
+  // Queues deep enough that a replay at 100 times real time loses nothing (README, "Replaying a
+  // field trial"); what is received is counted for the replay's report.
+  const auto drop_queue = static_cast<uint32_t>(p.number("seed_drop_queue", 10000, 1, 1e6));
+  const auto speed_queue = static_cast<uint32_t>(p.number("speed_queue", 1000, 1, 1e6));
+  const size_t n_drops = received_.add(nh_.resolveName("seed_drops"));
+  const size_t n_odom = received_.add(nh_.resolveName("implement/odom"));
+  const size_t n_speed = received_.add(nh_.resolveName("ground_speed"));
+  subs_.push_back(nh_.subscribe<SeedDrop>(
+      "seed_drops", drop_queue, [this, n_drops](const SeedDrop::ConstPtr& m) {
+        received_.count(n_drops, m->header.stamp);
+        drops_.push_back({static_cast<int>(m->row), m->sensor_time.toSec()});
+      }));
   subs_.push_back(nh_.subscribe<nav_msgs::Odometry>(
-      "implement/odom", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
+      "implement/odom", speed_queue, [this, n_odom](const nav_msgs::Odometry::ConstPtr& m) {
+        received_.count(n_odom, m->header.stamp);
         speeds_.emplace_back(m->header.stamp.toSec(), m->twist.twist.linear.x);
       }));
   subs_.push_back(nh_.subscribe<geometry_msgs::TwistStamped>(
-      "ground_speed", 100, [this](const geometry_msgs::TwistStamped::ConstPtr& m) {
+      "ground_speed", speed_queue, [this, n_speed](const geometry_msgs::TwistStamped::ConstPtr& m) {
+        received_.count(n_speed, m->header.stamp);
         speeds_.emplace_back(m->header.stamp.toSec(), m->twist.linear.x);
       }));
   subs_.push_back(nh_.subscribe<SectionStates>(
       "guidance/sections", 20,
       [this](const SectionStates::ConstPtr& m) { sections_.push_back(*m); }));
   uniformity_pub_ = nh_.advertise<SeedingUniformity>("seeding/uniformity", 10);
-  spacing_pub_ = nh_.advertise<SeedSpacing>("seeding/spacings", 1000);
+  spacing_pub_ = nh_.advertise<SeedSpacing>("seeding/spacings", 10000);
+  received_.advertise(nh_);
   diag_.setHardwareID("seeding_monitor");
   diag_.add("seeding", this, &SeedingMonitorNode::diagnose);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate), &SeedingMonitorNode::onTimer, this);
@@ -167,6 +180,7 @@ void SeedingMonitorNode::onTimer(const ros::TimerEvent& e) {
   u.cumulative = toSpacingFigures(monitor_->cumulativeAll());
   u.rejected_drops = static_cast<uint32_t>(monitor_->rejectedCount());
   uniformity_pub_.publish(u);
+  received_.publish();
   diag_.update();
 }
 

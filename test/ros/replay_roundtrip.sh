@@ -9,10 +9,12 @@ agri="${3:?}"
 mkdir -p "$work"
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI="http://localhost:$port"
-run() {  # bag report_dir [rate]
-  rm -rf "$2"
-  timeout 120 roslaunch -p "$port" agri_machine_stack replay_field_trial.launch bag:="$1" \
-    report_dir:="$2" rate:="${3:-4}" > "$2.log" 2>&1 || { tail -n 30 "$2.log"; return 1; }
+run() {  # bag report_dir [rate [launch args...]]
+  local bag="$1" dir="$2" rate="${3:-4}"
+  shift $(($# < 3 ? $# : 3))
+  rm -rf "$dir"
+  timeout 120 roslaunch -p "$port" agri_machine_stack replay_field_trial.launch bag:="$bag" \
+    report_dir:="$dir" rate:="$rate" "$@" > "$dir.log" 2>&1 || { tail -n 30 "$dir.log"; return 1; }
 }
 run "$src/test/data/sample_trial.bag" "$work/sample"
 /usr/bin/python3 "$src/test/ros/replay_check.py" "$src/test/data/sample_trial.bag" "$work/sample"
@@ -61,8 +63,18 @@ for key in ("rows", "planter", "seedbed"):
         if (a[k] is None) != (b[k] is None) or (a[k] is not None and abs(a[k] - b[k]) > 1e-9 * max(1, abs(b[k]))):
             sys.exit(f"{key}{k}: offline {a[k]}, live at rate 1 {b[k]}")
     print(f"{key}: {len(a)} figures equal")
-if off["messages"]["/seed_drops"]["in_bag"] != off["messages"]["/seed_drops"]["received"]:
-    sys.exit("the offline report lost messages")
+for name, rep in (("offline", off), ("live", live)):
+    for topic, m in rep["messages"].items():
+        if m["in_bag"] != m["received"] or "lost" in m:
+            sys.exit(f"the {name} report lost messages on {topic}: {m}")
+if sorted(off["messages"]) != sorted(live["messages"]):
+    sys.exit(f"the reports count other topics: offline {sorted(off['messages'])}, live {sorted(live['messages'])}")
+# The sample bag's own counts (rosbag info): 2514 drops, 521 odometry, 5 profiles, 20 depths.
+want = {"/seed_drops": 2514, "/implement/odom": 521, "/seedbed/profile_cloud": 5, "/seedbed/tillage_depth": 20}
+got = {t: m["in_bag"] for t, m in live["messages"].items()}
+if got != want:
+    sys.exit(f"messages in the bag: {got}, expected {want}")
+print(f"messages: {sum(want.values())} in the bag, all received")
 PY
 # Live replay may drop messages on a loaded machine (issue: replay that loses nothing): a
 # mismatch gets a second live run before it fails the test.
@@ -72,6 +84,31 @@ if ! /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live
   run "$src/test/data/sample_trial.bag" "$work/live1" 1
   /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live1/report.json"
 fi
+# At 100 times real time the default queues lose nothing on the sample bag.
+run "$src/test/data/sample_trial.bag" "$work/live100" 100
+if ! /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live100/report.json"; then
+  echo "the live replay at rate 100 differs from the offline report: running it again"
+  run "$src/test/data/sample_trial.bag" "$work/live100" 100
+  /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live100/report.json"
+fi
+# A seed_drops queue of 1 at rate 100 loses drops: the report counts them and warns first,
+# and the report node said so while it happened.
+run "$src/test/data/sample_trial.bag" "$work/lossy" 100 seed_drop_queue:=1
+/usr/bin/python3 - "$work/lossy" <<'PY'
+import json, sys
+d = sys.argv[1]
+m = json.load(open(f"{d}/report.json"))["messages"]["/seed_drops"]
+if not (m["in_bag"] == 2514 and m.get("lost", 0) > 0 and m["received"] + m["lost"] == 2514):
+    sys.exit(f"a queue of 1 at rate 100: expected lost drops counted, got {m}")
+md = open(f"{d}/report.md").read()
+head = md[:md.index("## Seed spacing")]
+if f"{m['lost']} messages of the bag were not received" not in head:
+    sys.exit("report.md does not warn of the lost drops before the tables:\n" + head)
+log = open(f"{d}.log").read()
+if "messages lost so far" not in log:
+    sys.exit("the report node did not say while replaying that drops were lost")
+print(f"a queue of 1 at rate 100: {m['lost']} of 2514 drops lost, counted and warned")
+PY
 "$agri" bag report "$work/empty.bag" --out "$work/offline_empty"
 /usr/bin/python3 "$src/test/ros/replay_check.py" "$work/empty.bag" "$work/offline_empty" --expect-empty \
   --expect-warning "no seed spacings"
@@ -110,4 +147,4 @@ fails "$work/missing.bag: not a readable bag" "$agri" bag report "$work/missing.
 head -c 20000 "$src/test/data/sample_trial.bag" > "$work/truncated.bag"
 fails "$work/truncated.bag" "$agri" bag report "$work/truncated.bag" --out "$work/x"
 fails "--implement tiller: there is no" "$agri" bag report "$src/test/data/sample_trial.bag" --implement tiller
-echo "replay round trip: 3 bags live, 4 offline, 4 bad inputs checked"
+echo "replay round trip: 3 bags live (the sample at rates 4, 1, 100 and lossy), 4 offline, 4 bad inputs checked"

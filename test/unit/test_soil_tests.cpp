@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "agri_machine_stack/dem/materials_yaml.hpp"
 #include "agri_machine_stack/dem/soil_bin_run.hpp"
@@ -208,30 +209,51 @@ TEST(SoilTests, LiftedCylinderHeapOfUnbondedSoilAndABondedColumn) {
   EXPECT_GT(b.heap_height, 0.07);
 }
 
-TEST(SoilTests, BondsTooStiffForTheTimeStepAreRefusedNamingTheMaterials) {
+TEST(SoilTests, BondsTooStiffForTheTimeStepLowerItOrAreRefusedNamingTheMaterials) {
   SoilSpec s = vrtSoil("");
   Simulation sim(s.materials, s.sim);
   sim.particles().add(Vec3(0, 0, 0.01), 0.005, 1280.0, s.tilled);
   sim.particles().add(Vec3(0.0101, 0, 0.01), 0.005, 1280.0, s.tilled);
   sim.bondTouching();
   sim.initialise();
-  // The VRT bonds: period 2 pi sqrt(6.70e-4 kg / (1.2e9 x 7.85e-5 N/m)) = 5.3e-4 s, 34 steps.
+  // The VRT bonds: period 2 pi sqrt(6.70e-4 kg / (1.2e9 x 7.85e-5 N/m)) = 5.3e-4 s; the step
+  // from the Rayleigh time is well under half their stable step and stays.
+  const double step = sim.dt();
   EXPECT_NO_THROW(requireStableBonds(sim, kVrt));
+  EXPECT_EQ(sim.dt(), step);
   EXPECT_NEAR(sim.shortestBondPeriod(), 5.30e-4, 0.02e-4);
   BondSpec stiff = *s.materials.bond(s.tilled, s.tilled);
-  stiff.params.normal_stiffness = 1e12;  // period 1.8e-5 s, about one step
+  stiff.params.normal_stiffness = 1e12;
   s.materials.setBond(s.tilled, s.tilled, stiff);
-  Simulation hard(s.materials, s.sim);
-  hard.particles().add(Vec3(0, 0, 0.01), 0.005, 1280.0, s.tilled);
-  hard.particles().add(Vec3(0.0101, 0, 0.01), 0.005, 1280.0, s.tilled);
-  hard.bondTouching();
-  hard.initialise();
+  // The pair's normal mode now rings fastest: omega^2 = k_n A (1/m + 1/m)
+  // = 1e12 x 7.854e-5 x 2 / 6.702e-4 = 2.344e11 s^-2, stable step 2 / omega = 4.131e-6 s.
+  auto pair = [&](const SimulationOptions& o) {
+    auto sim = std::make_unique<Simulation>(s.materials, o);
+    sim->particles().add(Vec3(0, 0, 0.01), 0.005, 1280.0, s.tilled);
+    sim->particles().add(Vec3(0.0101, 0, 0.01), 0.005, 1280.0, s.tilled);
+    sim->bondTouching();
+    sim->initialise();
+    return sim;
+  };
+  // The step from rayleigh_fraction is lowered to half of it.
+  auto lowered = pair(s.sim);
+  EXPECT_GT(lowered->dt(), 1e-5);
+  requireStableBonds(*lowered, kVrt);
+  EXPECT_NEAR(lowered->dt(), 0.5 * 4.131e-6, 0.002e-6);
+  // A fixed timestep.dt above it is refused, naming the file, the step and the limit.
+  SimulationOptions fixed = s.sim;
+  fixed.dt = 1e-5;
+  auto hard = pair(fixed);
   try {
-    requireStableBonds(hard, kVrt);
+    requireStableBonds(*hard, kVrt);
     FAIL();
   } catch (const DemError& e) {
-    EXPECT_NE(std::string(e.what()).find("materials_vrt.yaml: bonds: the stiffest bond's period"),
+    const std::string w = e.what();
+    EXPECT_NE(w.find("materials_vrt.yaml: bonds: the bonded soil's stable step is 4.13"),
               std::string::npos)
-        << e.what();
+        << w;
+    EXPECT_NE(w.find("timestep.dt = 1e-05 s is above half of it: give at most 2.06"),
+              std::string::npos)
+        << w;
   }
 }

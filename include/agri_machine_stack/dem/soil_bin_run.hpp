@@ -59,9 +59,11 @@ struct SoilBinConfig {
   std::optional<UrdfRotor> urdf_rotor;
 };
 
-/// Throws DemError naming the materials file when the step is above a tenth of the
-/// shortest bond period (Simulation::shortestBondPeriod): the bonds would ring or blow up.
-void requireStableBonds(const Simulation& sim, const std::string& materials);
+/// The step a bonded soil needs: at most kBondStepFraction of bondCriticalStep (bond_step.hpp).
+/// A step from rayleigh_fraction above it is lowered to it (and said on stderr); a fixed
+/// timestep.dt above it throws DemError naming the materials file, the step and the limit:
+/// the bonds would ring and blow up.
+void requireStableBonds(Simulation& sim, const std::string& materials);
 
 /// Reads and checks a scenario file: unknown keys, non-numbers and out-of-range values
 /// throw DemError naming the file and the key.

@@ -35,6 +35,8 @@ struct MonitorConfig {
   size_t window_spacings = 100;
   double stop_speed = 0.05;       ///< m/s
   double blocked_distance = 2.0;  ///< m travelled without a seed: blocked row
+  /// s: a ground speed silent for longer than this no longer holds the drops back (process())
+  double input_timeout = 5.0;
 };
 
 struct MeasuredSpacing {
@@ -68,6 +70,9 @@ class SeedingMonitor {
   bool setRowActive(int row, double t, bool active, std::string& why);
   /// Processes the drops older than now - reorder_window (all of them when flush is true),
   /// in time order. Returns the new spacings; `rejected` gets a line per rejected drop.
+  /// Event time bounds it too: a drop waits until a ground speed at or after it has arrived, so
+  /// that a speed delivered late (a fast replay) changes no spacing. A ground speed silent for
+  /// longer than input_timeout no longer holds drops back (the last speed is held).
   std::vector<MeasuredSpacing> process(double now, bool flush, std::vector<std::string>& rejected);
 
   std::vector<RowStatus> status(double now) const;

@@ -11,6 +11,7 @@
 
 #include "agri_machine_stack/StrawCounts.h"
 #include "agri_machine_stack/quality/seedbed_monitor.hpp"
+#include "agri_machine_stack/ros/receive_counter.hpp"
 #include "agri_machine_stack/ros/timer_health.hpp"
 
 namespace agri_machine_stack {
@@ -29,6 +30,7 @@ class SeedbedQualityNode {
   std::vector<std::vector<double>> pending_lines_;  ///< stored by callbacks
   std::vector<double> pending_depths_;
   std::vector<std::string> pending_problems_;
+  ReceiveCounter received_;
   std::vector<ros::Subscriber> subs_;
   ros::Publisher pub_;
   ros::Timer timer_;

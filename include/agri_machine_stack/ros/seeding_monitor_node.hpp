@@ -12,6 +12,7 @@
 
 #include "agri_machine_stack/SectionStates.h"
 #include "agri_machine_stack/quality/seeding_monitor.hpp"
+#include "agri_machine_stack/ros/receive_counter.hpp"
 #include "agri_machine_stack/ros/timer_health.hpp"
 
 namespace agri_machine_stack {
@@ -50,6 +51,7 @@ class SeedingMonitorNode {
   long missed_seen_ = 0;
   ros::Time last_type_check_;
 
+  ReceiveCounter received_;
   std::vector<ros::Subscriber> subs_;
   ros::Publisher uniformity_pub_, spacing_pub_;
   diagnostic_updater::Updater diag_;

@@ -1,0 +1,37 @@
+#include "agri_machine_stack/dem/bond_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace agri_machine_stack {
+namespace dem {
+
+double bondCriticalStep(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  std::vector<double> sum(p.size(), 0.0);
+  bool any = false;
+  for (const Bond& b : sim.bonds()) {
+    if (b.state.broken) continue;
+    const BondParameters& bp = b.model.parameters();
+    const double rb = b.model.radius();
+    const double area = M_PI * rb * rb;
+    const double bend = 0.25 * M_PI * std::pow(rb, 4), twist = 2.0 * bend;
+    const double wm = p.inv_mass[b.i] + p.inv_mass[b.j];
+    const double wi = p.inv_inertia[b.i] + p.inv_inertia[b.j];
+    const double ri = p.radius[b.i], rj = p.radius[b.j];
+    const double turn = ri * ri * p.inv_inertia[b.i] + rj * rj * p.inv_inertia[b.j];
+    const double w2 =
+        std::max({bp.normal_stiffness * area * wm, bp.shear_stiffness * area * (wm + turn),
+                  bp.normal_stiffness * bend * wi, bp.shear_stiffness * twist * wi});
+    sum[b.i] += w2;
+    sum[b.j] += w2;
+    any = true;
+  }
+  if (!any) return std::numeric_limits<double>::infinity();
+  return 2.0 / std::sqrt(*std::max_element(sum.begin(), sum.end()));
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
