@@ -19,17 +19,27 @@ def main():
     with open(os.path.join(d, "plot_data.json")) as fh:
         data = json.load(fh)
     rows = data["rows"]
-    spacings = [x for r in rows.values() for x in r["spacings_xr"]]
+    # The rows' histograms (counted by the report, in bins of Xr) summed over the planter.
+    counts, edges, outside = None, None, 0
+    for r in rows.values():
+        h = r["histogram_xr"]
+        if counts is None:
+            counts = [0] * len(h["counts"])
+            edges = [i * h["bin"] for i in range(len(h["counts"]) + 1)]
+        counts = [a + b for a, b in zip(counts, h["counts"])]
+        outside += h["outside"]
+    total = sum(r["count"] for r in rows.values())
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    if spacings:
-        ax.hist(spacings, bins=[i * 0.1 for i in range(0, 41)], color="tab:green", edgecolor="k", lw=0.3)
+    if total:
+        ax.stairs(counts, edges, fill=True, color="tab:green", edgecolor="k", lw=0.3)
     for edge, label in ((0.5, "I | II"), (1.5, "II | III"), (2.5, "III | IV"), (3.5, "IV | V")):
         ax.axvline(edge, color="tab:red", ls="--", lw=1)
         ax.text(edge, ax.get_ylim()[1] * 0.95, label, rotation=90, va="top", ha="right", fontsize=8)
     ax.set_xlabel("spacing / theoretical spacing Xr")
     ax.set_ylabel("spacings")
-    ax.set_title(f"Seed spacing, all rows ({len(spacings)} spacings)")
+    more = f", {outside} beyond {edges[-1]:g} Xr" if outside else ""
+    ax.set_title(f"Seed spacing, all rows ({total} spacings{more})")
     fig.tight_layout()
     fig.savefig(os.path.join(d, "spacing_histogram.png"), dpi=110)
     plt.close(fig)

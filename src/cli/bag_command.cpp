@@ -9,7 +9,9 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <std_msgs/Float64.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -91,6 +93,29 @@ agri_machine_stack::SeedDrop seedDrop(double sensor_t, double land_t, int row, b
                                                       valid);
 }
 
+/// Messages kept and written in stamp order at the end, as `rosbag record` stores what it
+/// receives. A bag written topic by topic makes every reader that follows time (rosbag::View)
+/// jump between chunks and read each one again and again.
+class OrderedBagWriter {
+ public:
+  explicit OrderedBagWriter(rosbag::Bag& bag) : bag_(bag) {}
+  template <class M>
+  void write(const std::string& topic, const ros::Time& t, const M& m) {
+    items_.push_back({t, [this, topic, t, m]() { bag_.write(topic, t, m); }});
+  }
+  void flush() {
+    std::stable_sort(items_.begin(), items_.end(),
+                     [](const Item& a, const Item& b) { return a.first < b.first; });
+    for (const auto& i : items_) i.second();
+    items_.clear();
+  }
+
+ private:
+  using Item = std::pair<ros::Time, std::function<void()>>;
+  rosbag::Bag& bag_;
+  std::vector<Item> items_;
+};
+
 struct ImportOptions {
   std::string out, gnss, seeds, depth, profiles;
   double offset = 0.0;
@@ -101,6 +126,7 @@ void runImport(const ImportOptions& o) {
     throw io::CsvError("give at least one of --gnss, --seeds, --depth, --profiles");
   }
   rosbag::Bag bag(o.out, rosbag::bagmode::Write);
+  OrderedBagWriter out(bag);
   size_t n = 0;
   if (!o.gnss.empty()) {
     const auto t = io::readCsv(o.gnss);
@@ -114,23 +140,23 @@ void runImport(const ImportOptions& o) {
     if (t.hasColumn("heading")) heading = t.numbers("heading");
     for (size_t i = 0; i < time.size(); ++i) {
       const ros::Time s = stampOf(time[i] + o.offset, at(t, i));
-      bag.write("/ground_speed", s, groundSpeed(s, speed[i]));
+      out.write("/ground_speed", s, groundSpeed(s, speed[i]));
       if (xy) {
         double yaw = heading.empty() ? 0.0 : heading[i];
         if (heading.empty() && i + 1 < time.size())
           yaw = std::atan2(b[i + 1] - b[i], a[i + 1] - a[i]);
-        bag.write("/implement/odom", s, odometry(s, a[i], b[i], yaw, speed[i]));
+        out.write("/implement/odom", s, odometry(s, a[i], b[i], yaw, speed[i]));
       } else {
         sensor_msgs::NavSatFix f;
         f.header.stamp = s;
         f.header.frame_id = "gnss_antenna";
         f.latitude = a[i];
         f.longitude = b[i];
-        bag.write("/fix", s, f);
+        out.write("/fix", s, f);
         if (!heading.empty()) {
           std_msgs::Float64 h;
           h.data = heading[i];
-          bag.write("/heading", s, h);
+          out.write("/heading", s, h);
         }
       }
       n += 2;
@@ -146,7 +172,7 @@ void runImport(const ImportOptions& o) {
                            " must be a whole number from 1 to 1000");
       }
       const ros::Time s = stampOf(time[i] + o.offset, at(t, i));
-      bag.write(
+      out.write(
           "/seed_drops", s,
           seedDrop(s.toSec(), s.toSec(), static_cast<int>(row[i]), false, Eigen::Vector3d::Zero()));
       ++n;
@@ -158,7 +184,7 @@ void runImport(const ImportOptions& o) {
     const auto d = t.numbers("depth_m");
     for (size_t i = 0; i < time.size(); ++i) {
       const ros::Time s = stampOf(time[i] + o.offset, at(t, i));
-      bag.write("/seedbed/tillage_depth", s, depthReading(s, d[i]));
+      out.write("/seedbed/tillage_depth", s, depthReading(s, d[i]));
       ++n;
     }
   }
@@ -176,11 +202,12 @@ void runImport(const ImportOptions& o) {
     }
     for (const auto& kv : lines) {
       const ros::Time s = stampOf(kv.second.first, o.profiles + " line " + kv.first);
-      bag.write("/seedbed/profile_cloud", s,
+      out.write("/seedbed/profile_cloud", s,
                 profileCloud(s, kv.second.second.first, kv.second.second.second));
       ++n;
     }
   }
+  out.flush();
   bag.close();
   std::cout << "wrote " << o.out << " (" << n << " messages)\n";
 }
@@ -233,7 +260,8 @@ void runSample(SampleOptions o) {
   };
   const double end = 6.0 + drive;
   double x = 0.0;
-  std::vector<agri_machine_stack::SeedDrop> drops;
+  std::vector<agri_machine_stack::SeedDrop> drops;  // made, not yet landed
+  size_t written = 0;
   for (double t = 0.0; t <= end + 1e-9; t += dt) {
     const double v = speedAt(t);
     if (t > 0.0) x += v * dt;
@@ -246,6 +274,14 @@ void runSample(SampleOptions o) {
         drops.push_back(seedDrop(e.sensor_time, e.land_time, e.row, true, e.position));
       }
     }
+    // The drops that have landed by now, in stamp order, as a recorder would store them.
+    std::stable_sort(drops.begin(), drops.end(),
+                     [](const auto& a, const auto& b) { return a.header.stamp < b.header.stamp; });
+    size_t landed = 0;
+    while (landed < drops.size() && drops[landed].header.stamp <= s) ++landed;
+    for (size_t k = 0; k < landed; ++k) bag.write("/seed_drops", drops[k].header.stamp, drops[k]);
+    written += landed;
+    drops.erase(drops.begin(), drops.begin() + static_cast<long>(landed));
     const int step = static_cast<int>(std::lround(t / dt));
     if (step % 20 == 0 && v > 0)
       bag.write("/seedbed/tillage_depth", s, depthReading(s, 0.045 + depth_noise(rng)));
@@ -259,9 +295,10 @@ void runSample(SampleOptions o) {
     }
   }
   for (const auto& d : drops) bag.write("/seed_drops", d.header.stamp, d);
+  written += drops.size();
   bag.close();
-  std::cout << "wrote " << o.out << ": " << drops.size() << " seed drops on " << rows.size()
-            << " rows, " << o.length << " m at " << o.speed << " m/s, seed " << o.seed << "\n";
+  std::cout << "wrote " << o.out << ": " << written << " seed drops on " << rows.size() << " rows, "
+            << o.length << " m at " << o.speed << " m/s, seed " << o.seed << "\n";
 }
 
 }  // namespace

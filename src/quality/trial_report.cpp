@@ -74,12 +74,23 @@ nlohmann::json TrialReport::plotData() const {
   for (const auto& kv : rows) {
     const auto& d = kv.second;
     const double xr = d.nominal > 0 ? d.nominal : 1.0;
-    std::vector<double> units;
-    for (double x : d.spacings) units.push_back(x / xr);
+    // The histogram's bins (kHistogramBins of kHistogramBin Xr from 0): counted here, so that
+    // an hour-long trial's hundreds of thousands of spacings are not handed to the plotting.
+    std::vector<size_t> counts(kHistogramBins, 0);
+    size_t above = 0;
+    for (double x : d.spacings) {
+      const double u = x / xr / kHistogramBin;
+      if (u >= 0 && u < static_cast<double>(kHistogramBins)) {
+        ++counts[static_cast<size_t>(u)];
+      } else {
+        ++above;
+      }
+    }
     const auto r = spacingIndices(d.spacings, xr);
     data["rows"][std::to_string(kv.first)] = {
         {"crop", d.crop},
-        {"spacings_xr", units},
+        {"count", d.spacings.size()},
+        {"histogram_xr", {{"bin", kHistogramBin}, {"counts", counts}, {"outside", above}}},
         {"singulation_percent", defined(r.available, r.singulation)}};
   }
   data["along"] = nlohmann::json::array();
@@ -169,6 +180,16 @@ bool TrialReport::write(const std::string& dir) const {
   if (ec) throw QualityError(dir + ": cannot create the report folder (" + ec.message() + ")");
   std::ofstream(dir + "/report.json") << reportJson().dump(2) << "\n";
   std::ofstream(dir + "/plot_data.json") << plotData().dump() << "\n";
+  {
+    std::ofstream csv(dir + "/spacings.csv");
+    csv << "row,spacing_m,spacing_xr\n";
+    csv.precision(9);
+    for (const auto& kv : rows) {
+      const double xr = kv.second.nominal > 0 ? kv.second.nominal : 1.0;
+      for (double x : kv.second.spacings) csv << kv.first << ',' << x << ',' << x / xr << '\n';
+    }
+    if (!csv) throw QualityError(dir + "/spacings.csv: cannot be written");
+  }
   std::ofstream md(dir + "/report.md");
   md << markdown();
   md.close();

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "agri_machine_stack/quality/seed_spacing.hpp"
 #include "agri_machine_stack/quality/trial_report.hpp"
@@ -62,9 +63,15 @@ TEST(TrialReport, WritesItsFilesOrSaysWhyNot) {
   const std::string dir = agri_test::tempDir() + "/trial_report_files";
   std::filesystem::remove_all(dir);
   r.write(dir);
-  for (const char* f : {"report.json", "plot_data.json", "report.md", "spacing_histogram.png"}) {
+  for (const char* f :
+       {"report.json", "plot_data.json", "report.md", "spacings.csv", "spacing_histogram.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   }
+  std::ifstream csv(dir + "/spacings.csv");
+  std::string line;
+  size_t lines = 0;
+  while (std::getline(csv, line)) ++lines;
+  EXPECT_EQ(lines, 4u);  // the header and the three spacings
   // A folder under a file cannot be made: the error names it.
   try {
     r.write(dir + "/report.md/sub");
@@ -73,4 +80,20 @@ TEST(TrialReport, WritesItsFilesOrSaysWhyNot) {
     EXPECT_NE(std::string(e.what()).find("report.md/sub"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST(TrialReport, PlotDataCountsTheHistogramInBinsOfXr) {
+  TrialReport r;
+  // Xr 80 mm: 84 and 81.2 mm are 1.05 and 1.015 Xr (bin 1.0-1.1), 76 mm is 0.95 Xr (bin
+  // 0.9-1.0), 400 mm is 5 Xr, beyond the last bin (4 Xr).
+  r.rows[3] = {"soybean", 0.08, {0.084, 0.0812, 0.076, 0.4}};
+  const auto h = r.plotData()["rows"]["3"];
+  EXPECT_EQ(h["count"], 4);
+  ASSERT_EQ(h["histogram_xr"]["counts"].size(), 40u);
+  EXPECT_EQ(h["histogram_xr"]["bin"], 0.1);
+  for (size_t k = 0; k < 40; ++k) {
+    const int want = k == 10 ? 2 : (k == 9 ? 1 : 0);
+    EXPECT_EQ(h["histogram_xr"]["counts"][k], want) << k;
+  }
+  EXPECT_EQ(h["histogram_xr"]["outside"], 1);
 }

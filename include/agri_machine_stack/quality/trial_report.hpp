@@ -59,10 +59,14 @@ class TrialReport {
   /// report.json: bag, standard, rows (indices per row), planter (pooled in units of Xr),
   /// seedbed, messages, warnings.
   nlohmann::json reportJson() const;
-  /// plot_data.json: spacings in units of Xr per row and the window indices along the pass.
+  /// plot_data.json: per row the spacing histogram in units of Xr (kHistogramBins bins of
+  /// kHistogramBin from 0, and the count outside them) and the window indices along the pass.
   nlohmann::json plotData() const;
+  static constexpr size_t kHistogramBins = 40;
+  static constexpr double kHistogramBin = 0.1;  ///< Xr
   std::string markdown() const;
-  /// Writes the three files and the PNGs into dir (created); returns false (with a line on
+  /// Writes report.json, plot_data.json, report.md, spacings.csv (row, spacing_m, spacing_xr:
+  /// every spacing) and the PNGs into dir (created); returns false (with a line on
   /// stderr) when the plots could not be made, the files are written anyway. Throws
   /// QualityError when dir cannot be written.
   bool write(const std::string& dir) const;
