@@ -7,9 +7,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# __FILE__ (log locations, asserts) relative to the package: no source path in the binaries.
+add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
 option(AMS_WERROR "warnings are errors (CI)" OFF)
 if(AMS_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# The install space goes under the build folder unless asked for elsewhere (as catkin_make's
+# workspace/install): a plain `cmake --install` never writes into /usr/local.
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX ${CMAKE_BINARY_DIR}/install CACHE PATH "install space" FORCE)
 endif()
 
 # Python rostests only find generated messages if this exists at configure time.
@@ -71,8 +79,10 @@ ams_module(ams_kinematics
   SOURCES src/kinematics/tractor_implement_model.cpp src/kinematics/joint_integrator.cpp
           src/kinematics/enu_converter.cpp
   LINK ams_blades ams_machine ${GeographicLib_LIBRARIES})
+# The devel space names the source folder for io::packageShareDir(): no binary holds a path.
+file(WRITE ${CATKIN_DEVEL_PREFIX}/share/${PROJECT_NAME}/source_dir "${PROJECT_SOURCE_DIR}\n")
 ams_module(ams_io
-  SOURCES src/io/csv_table.cpp src/io/run_program.cpp)
+  SOURCES src/io/csv_table.cpp src/io/run_program.cpp src/io/package_paths.cpp)
 ams_module(ams_doe
   SOURCES src/doe/model_terms.cpp src/doe/regression.cpp src/doe/designs.cpp
           src/doe/desirability.cpp src/doe/fitted_model.cpp src/doe/categorical_anova.cpp
@@ -85,7 +95,6 @@ ams_module(ams_quality
           src/quality/seedbed_monitor.cpp src/quality/seedbed_indices.cpp
           src/quality/seeding_monitor.cpp src/quality/message_ledger.cpp
   LINK ams_io nlohmann_json::nlohmann_json)
-target_compile_definitions(ams_quality PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ams_module(ams_guidance
   SOURCES src/guidance/aog_frame.cpp src/guidance/aog_session.cpp src/guidance/nmea.cpp
           src/guidance/isobus.cpp src/guidance/udp_endpoint.cpp)
@@ -131,7 +140,6 @@ add_library(ams_ros
 target_include_directories(ams_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ams_ros PUBLIC ${AMS_CORE_LIBRARIES} ${catkin_LIBRARIES})
 add_dependencies(ams_ros ${PROJECT_NAME}_generate_messages_cpp)
-target_compile_definitions(ams_ros PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(node tractor_kinematics_node blade_state_node operating_point_advisor_node
              seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node
@@ -150,14 +158,29 @@ add_executable(agri src/cli/agri_main.cpp src/cli/run_cli.cpp src/cli/blade_comm
   src/cli/dem_command.cpp src/cli/calibrate_command.cpp src/cli/knife_command.cpp
   src/cli/guidance_command.cpp)
 target_link_libraries(agri ams_blades ams_doe ams_quality ams_planter ams_dem ams_guidance CLI11::CLI11)
-target_compile_definitions(agri PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(agri_ros src/cli/agri_ros_main.cpp src/cli/run_cli.cpp src/cli/bag_command.cpp
   src/cli/bag_report_command.cpp src/cli/isobus_replay_command.cpp)
 target_link_libraries(agri_ros ams_ros CLI11::CLI11)
 add_dependencies(agri_ros ${PROJECT_NAME}_generate_messages_cpp)
-target_compile_definitions(agri_ros PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(agri agri_ros PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+
+# ---- install space (catkin install): nodes, CLI, libraries, headers, data -------------------
+install(TARGETS ams_machine ams_blades ams_kinematics ams_io ams_doe ams_quality ams_guidance
+                ams_gpsd ams_planter ams_dem ams_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS tractor_kinematics_node blade_state_node operating_point_advisor_node
+                seeding_monitor_node planter_sim_node seedbed_quality_node field_trial_report_node
+                dem_soil_node agopengps_bridge_node gnss_gpsd_node agri agri_ros
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/trial_plots.py scripts/calibration_plot.py scripts/doe_plots.py
+                 scripts/scenario_report.py scripts/report_compare.py
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+catkin_install_python(PROGRAMS nodes/pass_driver.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests --------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

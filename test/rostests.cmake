@@ -22,3 +22,8 @@ add_test(NAME dem_soil_bin
          COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh ${PROJECT_SOURCE_DIR}/test/ros/dem_soil_bin.sh
                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/ros_home/dem_soil_bin)
 set_tests_properties(dem_soil_bin PROPERTIES ENVIRONMENT "${AMS_ROS_ENV}" TIMEOUT 1500)
+# The install space on its own (catkin install rules, no source path in the binaries).
+add_test(NAME install_space
+         COMMAND ${PROJECT_SOURCE_DIR}/test/ros/install_space.sh
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/ros_home/install_space)
+set_tests_properties(install_space PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

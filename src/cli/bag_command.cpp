@@ -20,6 +20,7 @@
 #include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/cli/commands.hpp"
 #include "agri_machine_stack/io/csv_table.hpp"
+#include "agri_machine_stack/io/package_paths.hpp"
 #include "agri_machine_stack/machine/machine_description.hpp"
 #include "agri_machine_stack/planter/row_unit_simulator.hpp"
 #include "agri_machine_stack/ros/quality_ros_converter.hpp"
@@ -319,7 +320,7 @@ void addBagCommands(CLI::App& app) {
   im->add_option("--time-offset", i->offset, "s added to every time (e.g. an epoch)");
   im->callback([i]() { runImport(*i); });
   auto s = std::make_shared<SampleOptions>();
-  s->urdf = std::string(AMS_SOURCE_DIR) + "/urdf/plant.urdf";
+  s->urdf = io::packageShareDir() + "/urdf/plant.urdf";
   CLI::App* sa =
       bag->add_subcommand("sample", "a reproducible trial bag made with the planter model");
   sa->add_option("--out", s->out, "output bag")->required();

@@ -20,6 +20,7 @@
 #include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/StrawCounts.h"
 #include "agri_machine_stack/cli/commands.hpp"
+#include "agri_machine_stack/io/package_paths.hpp"
 #include "agri_machine_stack/machine/machine_description.hpp"
 #include "agri_machine_stack/quality/seedbed_monitor.hpp"
 #include "agri_machine_stack/quality/seeding_monitor.hpp"
@@ -58,7 +59,7 @@ double number(const YAML::Node& n, const std::string& key, double fallback,
 quality::MonitorConfig monitorConfig(const machine::ImplementDescription& impl,
                                      const std::string& urdf, const YAML::Node& n,
                                      const std::string& node) {
-  const std::string settings = std::string(AMS_SOURCE_DIR) + "/config/planter_settings.yaml";
+  const std::string settings = io::packageShareDir() + "/config/planter_settings.yaml";
   const YAML::Node s = loadYaml(settings);
   quality::MonitorConfig c;
   for (const auto& r : impl.row_units) {
@@ -79,7 +80,7 @@ quality::MonitorConfig monitorConfig(const machine::ImplementDescription& impl,
 }
 
 void bagReport(const ReportOptions& o) {
-  const std::string urdf = std::string(AMS_SOURCE_DIR) + "/urdf/" + o.implement + ".urdf";
+  const std::string urdf = io::packageShareDir() + "/urdf/" + o.implement + ".urdf";
   if (!std::filesystem::exists(urdf)) {
     throw std::runtime_error("--implement " + o.implement + ": there is no " + urdf);
   }
@@ -87,8 +88,8 @@ void bagReport(const ReportOptions& o) {
   std::stringstream xml;
   xml << uf.rdbuf();
   const auto impl = machine::parseImplement(xml.str(), urdf);
-  const std::string sq_file = std::string(AMS_SOURCE_DIR) + "/config/seedbed_quality_node.yaml";
-  const std::string sm_file = std::string(AMS_SOURCE_DIR) + "/config/seeding_monitor_node.yaml";
+  const std::string sq_file = io::packageShareDir() + "/config/seedbed_quality_node.yaml";
+  const std::string sm_file = io::packageShareDir() + "/config/seeding_monitor_node.yaml";
   const YAML::Node sq = loadYaml(sq_file), sm = loadYaml(sm_file);
   quality::SeedbedMonitor seedbed(static_cast<size_t>(number(sq, "profile_lines", 10, sq_file)),
                                   static_cast<size_t>(number(sq, "depth_readings", 50, sq_file)));

@@ -16,6 +16,7 @@
 #include "agri_machine_stack/cli/commands.hpp"
 #include "agri_machine_stack/dem/soil_bin_run.hpp"
 #include "agri_machine_stack/dem/soil_tests.hpp"
+#include "agri_machine_stack/io/package_paths.hpp"
 #include "agri_machine_stack/io/run_program.hpp"
 
 namespace agri_machine_stack {
@@ -99,7 +100,7 @@ nlohmann::json runOnce(const CalibrateOptions& o, const dem::SoilSpec& soil,
 
 /// Runs /usr/bin/python3 scripts/calibration_plot.py JSON PNG (argv, no shell).
 void plot(const std::string& json, const std::string& png) {
-  const std::string script = std::string(AMS_SOURCE_DIR) + "/scripts/calibration_plot.py";
+  const std::string script = io::packageShareDir() + "/scripts/calibration_plot.py";
   if (io::runProgram({"/usr/bin/python3", script, json, png}) != 0) {
     throw dem::DemError("--plot " + png + ": plotting failed (" + script + ")");
   }

@@ -14,6 +14,7 @@
 #include "agri_machine_stack/doe/desirability.hpp"
 #include "agri_machine_stack/doe/fitted_model.hpp"
 #include "agri_machine_stack/io/csv_table.hpp"
+#include "agri_machine_stack/io/package_paths.hpp"
 #include "agri_machine_stack/io/run_program.hpp"
 
 namespace agri_machine_stack {
@@ -191,9 +192,8 @@ void runFit(const FitOptions& o) {
       j["region_hi"].push_back(x.col(c).maxCoeff());
     }
     writeOut(j.dump(2), model_json);
-    const std::vector<std::string> cmd{"/usr/bin/python3",
-                                       std::string(AMS_SOURCE_DIR) + "/scripts/doe_plots.py",
-                                       model_json, o.plots};
+    const std::vector<std::string> cmd{
+        "/usr/bin/python3", io::packageShareDir() + "/scripts/doe_plots.py", model_json, o.plots};
     if (io::runProgram(cmd) != 0)
       throw doe::DoeError("plotting failed: /usr/bin/python3 scripts/doe_plots.py " + model_json +
                           " " + o.plots);

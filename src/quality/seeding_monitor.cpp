@@ -155,8 +155,10 @@ std::vector<MeasuredSpacing> SeedingMonitor::process(double now, bool flush,
     r.last_time = d.t;
   }
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(used));
-  // Keep the speed history back to the oldest time still needed.
-  double oldest = now;
+  // Keep the speed history back to the oldest time still needed, and for a while before now:
+  // a row's first drop may still be on its way (a fast replay), and its spacing needs the
+  // speed from its own time.
+  double oldest = now - (cfg_.reorder_window + cfg_.input_timeout);
   for (const auto& kv : rows_) {
     if (kv.second.has_last) oldest = std::min(oldest, kv.second.last_time);
   }

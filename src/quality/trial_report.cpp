@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "agri_machine_stack/io/package_paths.hpp"
 #include "agri_machine_stack/io/run_program.hpp"
 #include "agri_machine_stack/quality/indices_json.hpp"
 
@@ -194,7 +195,7 @@ bool TrialReport::write(const std::string& dir) const {
   md << markdown();
   md.close();
   if (!md) throw QualityError(dir + "/report.md: cannot be written");
-  const std::string script = std::string(AMS_SOURCE_DIR) + "/scripts/trial_plots.py";
+  const std::string script = io::packageShareDir() + "/scripts/trial_plots.py";
   if (io::runProgram({"/usr/bin/python3", script, dir}) != 0) {
     std::cerr << "field trial report: plotting failed: " << script << " " << dir << "\n";
     return false;

@@ -45,24 +45,13 @@ run "$work/wrong_types.bag" "$work/wrong"
 /usr/bin/python3 "$src/test/ros/replay_check.py" "$src/test/data/sample_trial.bag" "$work/offline"
 cat > "$work/compare.py" <<'PY'
 import json, sys
+sys.path.insert(0, sys.argv[3])
+from report_compare import differences, figures
 off, live = (json.load(open(p)) for p in sys.argv[1:3])
-def numbers(x, path=""):
-    if isinstance(x, dict):
-        for k, v in x.items():
-            yield from numbers(v, f"{path}.{k}")
-    elif isinstance(x, list):
-        for i, v in enumerate(x):
-            yield from numbers(v, f"{path}[{i}]")
-    elif isinstance(x, (int, float)) or x is None:
-        yield path, x
-for key in ("rows", "planter", "seedbed"):
-    a, b = dict(numbers(off[key])), dict(numbers(live[key]))
-    if a.keys() != b.keys():
-        sys.exit(f"{key}: the offline and live reports have other figures: {sorted(set(a) ^ set(b))}")
-    for k in a:
-        if (a[k] is None) != (b[k] is None) or (a[k] is not None and abs(a[k] - b[k]) > 1e-9 * max(1, abs(b[k]))):
-            sys.exit(f"{key}{k}: offline {a[k]}, live at rate 1 {b[k]}")
-    print(f"{key}: {len(a)} figures equal")
+d = differences(off, live)
+if d:
+    sys.exit("the offline and live reports differ:\n  " + "\n  ".join(d[:20]))
+print(f"{len(figures(off))} figures equal")
 for name, rep in (("offline", off), ("live", live)):
     for topic, m in rep["messages"].items():
         if m["in_bag"] != m["received"] or "lost" in m:
@@ -79,17 +68,17 @@ PY
 # Live replay may drop messages on a loaded machine (issue: replay that loses nothing): a
 # mismatch gets a second live run before it fails the test.
 run "$src/test/data/sample_trial.bag" "$work/live1" 1
-if ! /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live1/report.json"; then
+if ! /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live1/report.json" "$src/scripts"; then
   echo "the live replay at rate 1 differs from the offline report: running it again"
   run "$src/test/data/sample_trial.bag" "$work/live1" 1
-  /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live1/report.json"
+  /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live1/report.json" "$src/scripts"
 fi
 # At 100 times real time the default queues lose nothing on the sample bag.
 run "$src/test/data/sample_trial.bag" "$work/live100" 100
-if ! /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live100/report.json"; then
+if ! /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live100/report.json" "$src/scripts"; then
   echo "the live replay at rate 100 differs from the offline report: running it again"
   run "$src/test/data/sample_trial.bag" "$work/live100" 100
-  /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live100/report.json"
+  /usr/bin/python3 "$work/compare.py" "$work/offline/report.json" "$work/live100/report.json" "$src/scripts"
 fi
 # A seed_drops queue of 1 at rate 100 loses drops: the report counts them and warns first,
 # and the report node said so while it happened.

@@ -183,9 +183,10 @@ TEST(DemContacts, MaterialErrors) {
   m.addSpecies({"b", 1000, 1e6, 0.3});
   m.setInteraction(a, a, {0.5, 0.5, 0.0});
   EXPECT_THROW(m.finalise(), DemError);  // a-b and b-b missing
-  EXPECT_NEAR(dampingRatio(0.6),
-              std::log(0.6) / std::sqrt(std::log(0.6) * std::log(0.6) + M_PI * M_PI), 1e-15);
-  // Rayleigh time of VRT soil at 5 mm: pi 0.005 sqrt(1280 / 6e7) / (0.1631 0.38 + 0.8766).
-  EXPECT_NEAR(rayleighTime({"s", 1280, 6e7, 0.38}, 0.005),
-              M_PI * 0.005 * std::sqrt(1280 / 6e7) / (0.1631 * 0.38 + 0.8766), 1e-15);
+  // e = 0.6: ln 0.6 = -0.510826, ln^2 0.6 + pi^2 = 0.260943 + 9.869604 = 10.130547,
+  // beta = -0.510826 / 3.182852 = -0.160493.
+  EXPECT_NEAR(dampingRatio(0.6), -0.160493, 1e-6);
+  // Rayleigh time of VRT soil at 5 mm: pi x 0.005 x sqrt(1280 / 6e7) = 0.015708 x 4.6188e-3
+  // = 7.2552e-5 s, over 0.1631 x 0.38 + 0.8766 = 0.938578: 7.7300e-5 s.
+  EXPECT_NEAR(rayleighTime({"s", 1280, 6e7, 0.38}, 0.005), 7.7300e-5, 0.0001e-5);
 }

@@ -31,12 +31,16 @@ TEST(KnifeForce, HandCalculationAtTheBottomOfTheStroke) {
   EXPECT_NEAR(f.depth_m, 0.18, 1e-12);
   const double fr = 0.5 * 0.11125 * 1.0e4 * s * w * (2 * 0.227 * 0.07 - 0.07 * 0.07) * 0.5;
   EXPECT_NEAR(f.fr, fr, 1e-9);
+  EXPECT_NEAR(fr, 8.8075, 1e-4);  // N: 0.5 x 0.11125 x 1e4 x 0.040909 x 28.798 x 0.026880 x 0.5
   const double lambda = 0.227 * w / 0.75;  // 8.716
   const double fp = 0.125 * 1500.0 * 0.18 * 0.11125 * s * w * w * std::pow(2 * 0.227 - 0.07, 2) /
                     (M_PI - M_PI / (4.0 * (1.0 + lambda)) - std::atan((0.227 - 0.18) / 0.227));
   EXPECT_NEAR(f.fp, fp, 1e-9);
-  EXPECT_NEAR(f.stress_pa, (fr + fp) / (0.07 * 0.0015), 1e-6);
-  EXPECT_EQ(f.breaks, f.stress_pa >= 166.0e3);
+  EXPECT_NEAR(fp, 6.5755, 1e-4);  // N
+  // (8.8075 + 6.5755) N over the 70 x 1.5 mm edge: 146.5 kPa, under the heavy clay's 166 kPa:
+  // at the bottom of the stroke this knife does not break the soil.
+  EXPECT_NEAR(f.stress_pa, 1.46505e5, 1.0);
+  EXPECT_FALSE(f.breaks);
 }
 
 TEST(KnifeForce, StrokeGeometry) {

@@ -33,8 +33,10 @@ TEST(SeedbedIndices, OtherIndicesByHand) {
   // Samples 1..5: mean 3, sqrt(10/4) = 1.5811 -> 47.296 %.
   EXPECT_NEAR(mulchUniformity({1, 2, 3, 4, 5}), 100 * (1 - std::sqrt(2.5) / 3), 1e-9);
   // M = 100 N m at 625 r/min, F = 1000 N at 9.9 km/h: 6.545 + 2.75 = 9.295 kW.
-  EXPECT_NEAR(equivalentPower({100, 100, 100}, 625, {1000, 1000, 1000}, 9.9),
-              100 * 625 / 9550.0 + 1000 * 9.9 / 3600, 1e-12);
+  EXPECT_NEAR(equivalentPower({100, 100, 100}, 625, {1000, 1000, 1000}, 9.9), 9.2945, 1e-4);
+  // Unequal samples are averaged: (50 N m, 0 N) and (150 N m, 2000 N) at the same speeds give
+  // (3.2723 + 0) and (9.8168 + 5.5) kW: mean 9.2945 kW.
+  EXPECT_NEAR(equivalentPower({50, 150}, 625, {0, 2000}, 9.9), 9.2945, 1e-4);
   const auto b = bandStats({0.03, 0.04, 0.05, 0.06}, 0.03, 0.05);
   EXPECT_NEAR(b.pass_rate, 75.0, 1e-12);
   EXPECT_NEAR(b.mean, 0.045, 1e-12);

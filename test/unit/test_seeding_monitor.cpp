@@ -119,3 +119,22 @@ TEST(SeedingMonitor, ARowSwitchedOffMakesNoMissAndIsNeverBlocked) {
   EXPECT_NE(why.find("row 9"), std::string::npos);
   EXPECT_FALSE(m.setRowActive(1, 2.0, false, why));  // before its last switch
 }
+
+TEST(SeedingMonitor, ARowsFirstDropArrivingLateGetsTheSpeedAtItsOwnTime) {
+  SeedingMonitor m(cfg());
+  std::string why;
+  // 1 m/s until 2 s, then 2 m/s; samples every 0.1 s up to 4 s.
+  for (int k = 0; k <= 40; ++k) ASSERT_TRUE(m.addSpeed(0.1 * k, k < 20 ? 1.0 : 2.0, why));
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(m.addDrop(1, 1.0 + 0.1 * k, why));  // row 1, 1-2.9 s
+  std::vector<std::string> rej;
+  EXPECT_EQ(m.process(3.5, false, rej).size(), 19u);
+  // Row 2's first two drops, at 1.50 and 1.55 s, arrive only now (a replay's lag): 1 m/s x
+  // 0.05 s = 0.05 m, not the 2 m/s of the samples after row 1's last drop.
+  ASSERT_TRUE(m.addDrop(2, 1.50, why));
+  ASSERT_TRUE(m.addDrop(2, 1.55, why));
+  const auto s = m.process(3.5, false, rej);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].row, 2);
+  EXPECT_NEAR(s[0].spacing, 0.05, 1e-12);
+  EXPECT_TRUE(rej.empty());
+}
