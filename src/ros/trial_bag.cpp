@@ -5,6 +5,7 @@
 #include <rosbag/view.h>
 
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -43,6 +44,9 @@ TrialBagIndex indexTrialBag(const std::string& path,
                             const std::map<std::string, std::string>& remaps,
                             quality::MessageLedger& ledger) {
   TrialBagIndex index;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": no such file");
   try {
     rosbag::Bag bag(path, rosbag::bagmode::Read);
     // Only connections of the right type: a topic recorded with another type is the report's

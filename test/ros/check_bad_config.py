@@ -118,6 +118,17 @@ class BadConfig(unittest.TestCase):
 
     # dem_soil_node: the scenario is required, may not repeat what tf and the URDF give, and
     # the rotor must be one of the URDF's; the node owns /clock, so it needs /use_sim_time.
+    # The field-trial report of a replay: the bag must be there, the player's remaps well formed.
+    def test_field_trial_report_missing_bag(self):
+        self.run_case("field_trial_report_node", {"bag": "/nonexistent/trial.bag"},
+                      ["field_trial_report/bag", "/nonexistent/trial.bag: no such file"])
+
+    def test_field_trial_report_bad_remap(self):
+        self.run_case("field_trial_report_node",
+                      {"bag": os.path.join(PKG, "test", "data", "sample_trial.bag"),
+                       "bag_remaps": "/soil/profile=/seedbed/profile_cloud"},
+                      ["field_trial_report/bag_remaps", "\"/soil/profile=/seedbed/profile_cloud\" is not a remap"])
+
     def test_dem_soil_without_scenario(self):
         self.run_case("dem_soil_node", {}, ["dem_soil/scenario", "required"])
 
