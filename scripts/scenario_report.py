@@ -48,19 +48,6 @@ def departures(scenario):
     return " ".join(out)
 
 
-def equivalent_power_kw(dem_dir, rpm, speed_mps):
-    """PLANT eq (14) for one rotor: M n / 9550 + F v / 3600 (M in N m, n in r/min, F in N,
-    v in km/h), M and F the mean driving torque and draught over the pass (the soil's torque
-    and force on the rotor, reversed)."""
-    with open(os.path.join(dem_dir, "tool.csv")) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        fail(f"{dem_dir}/tool.csv has no samples")
-    m = -sum(float(r["axis_torque_nm"]) for r in rows) / len(rows)
-    fx = -sum(float(r["force_x_n"]) for r in rows) / len(rows)
-    return m * rpm / 9550.0 + fx * speed_mps * 3.6 / 3600.0, m, fx
-
-
 def knife_torque(dem_dir, s, depth, radius=0.227, discs=4, knives=4):
     """The analytic rotor torque over one revolution (Lü et al. 2017 eqs 5-9 per knife, `agri knife`
     at the run's speeds and depth): R times the sum of Fs over the knives in the soil, knives
@@ -146,7 +133,9 @@ SOY_72 = {"qualified_index": 79.50, "multiple_index": 4.03, "miss_index": 16.48,
 
 
 def power_from_summary(s, rpm, speed_mps):
-    """Eq (14) from dem_soil_node's means: the soil's axis torque and force on the rotor, reversed."""
+    """PLANT eq (14) for one rotor: M n / 9550 + F v / 3600 (M in N m, n in r/min, F in N, v in
+    km/h), M and F the mean driving torque and draught over every step of the pass (the soil's
+    axis torque and force on the rotor in summary.json, reversed)."""
     m, fx = -s["mean_axis_torque_nm"], -s["mean_force_n"][0]
     return m * rpm / 9550.0 + fx * speed_mps * 3.6 / 3600.0, m, fx
 
@@ -228,10 +217,7 @@ def main():
         for k, v in knife.items():
             fig["knife_" + k] = v
     elif machine == "plant":
-        if os.path.exists(os.path.join(dem, "tool.csv")):
-            y3, m, fx = equivalent_power_kw(dem, s["rotor_rpm"], s["forward_speed_mps"])
-        else:
-            y3, m, fx = power_from_summary(s, s["rotor_rpm"], s["forward_speed_mps"])
+        y3, m, fx = power_from_summary(s, s["rotor_rpm"], s["forward_speed_mps"])
         fig.update({"equivalent_power_kw": y3, "mean_drive_torque_nm": m, "mean_draught_n": fx,
                     "dem_power_kw": s["mean_power_w"] / 1000.0})
         bag = os.path.join(dem, "pass.bag")

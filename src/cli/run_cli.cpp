@@ -10,6 +10,9 @@ int runCli(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const ExitStatus& e) {
+    std::cerr << "agri: " << e.what() << "\n";
+    return e.status();
   } catch (const std::exception& e) {
     std::cerr << "agri: error: " << e.what() << "\n";
     return 2;

@@ -5,7 +5,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,6 +14,7 @@
 #include "agri_machine_stack/quality/seedbed_indices.hpp"
 #include "agri_machine_stack/ros/dem_ros_converter.hpp"
 #include "agri_machine_stack/ros/param_reader.hpp"
+#include "agri_machine_stack/ros/run_node.hpp"
 
 namespace agri_machine_stack {
 namespace ros_wrappers {
@@ -100,6 +101,19 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
   start.rotation = run_->rotor().mesh->pose().linear();
   start.axis = run_->rotor().axis;
   tracker_ = std::make_unique<dem::PassTracker>(start);
+  dem::SoilPass::Options po;
+  po.dir = dir_;
+  po.checkpoint_every_s = 0.0;  // the node's own checkpoints hold the tracker's state too
+  po.vtk_frames = cfg.vtk_frames;
+  po.progress_s = cfg.progress_s;
+  po.progress = [](const std::string& line) { ROS_INFO("dem_soil: %s", line.c_str()); };
+  pass_ = std::make_unique<dem::SoilPass>(
+      *run_,
+      [this](double t) {
+        const dem::ToolPoseFollower& f = tracker_->follower();
+        run_->rotor().setPose(f.poseAt(t), f.linear(), f.angular());
+      },
+      po);
   if (resuming && phase_ == Phase::kPass) {
     try {
       tracker_->resume(resume_samples_, resume_next_tick_ns_);
@@ -107,7 +121,11 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
       throw ParamError(dir_ + "/node_state.json: " + e.what());
     }
   }
-  if (resuming) restoreEngine();
+  if (resuming) {
+    restoreEngine();
+  } else {
+    pass_->begin();
+  }
   const size_t n = run_->sim().particles().size();
   marker_every_ =
       markers > 0 ? std::max<size_t>(1, static_cast<size_t>(std::ceil(n / markers))) : 0;
@@ -133,9 +151,16 @@ DemSoilNode::DemSoilNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), dia
 }
 
 DemSoilNode::~DemSoilNode() {
-  if (run_ && tracker_ && (phase_ == Phase::kPass || phase_ == Phase::kLanding) &&
+  // Not after a failure: the state then may be the bad one (the last periodic one is kept).
+  if (!failed_ && pass_ && (phase_ == Phase::kPass || phase_ == Phase::kLanding) &&
       tracker_->follower().ready())
     saveNodeCheckpoint("shutdown", clock_ns_);
+}
+
+void DemSoilNode::fail(const std::string& why) {
+  failed_ = true;
+  phase_ = Phase::kDone;
+  stopNode(why);
 }
 
 ros::Time DemSoilNode::clockTime() const {
@@ -180,11 +205,13 @@ bool DemSoilNode::sampleRotor() {
       tracker_->add(static_cast<int64_t>(t.toNSec()), odom_rotor, implementYaw);
   if (ev == dem::PassTracker::Event::kStill || ev == dem::PassTracker::Event::kMoving) {
     if (secondsSince(first_transform_wall_) > start_timeout_) {
-      ROS_FATAL(
-          "dem_soil: %s has stood still in tf for %.1f s of wall time (start_timeout), up to "
-          "t = %.3f s: is a driver publishing cmd_vel to tractor_kinematics_node?",
-          rotor_link_.c_str(), start_timeout_, t.toSec());
-      std::exit(1);
+      char why[400];
+      std::snprintf(why, sizeof why,
+                    "dem_soil: %s has stood still in tf for %.1f s of wall time (start_timeout), "
+                    "up to t = %.3f s: is a driver publishing cmd_vel to tractor_kinematics_node?",
+                    rotor_link_.c_str(), start_timeout_, t.toSec());
+      fail(why);
+      return true;
     }
     if (ev == dem::PassTracker::Event::kStill && tracker_->sawRotor()) {
       ROS_INFO_THROTTLE(
@@ -201,50 +228,38 @@ bool DemSoilNode::sampleRotor() {
   return true;
 }
 
-void DemSoilNode::stepDemTo(int64_t clock_ns) {
-  dem::Simulation& sim = run_->sim();
-  const dem::BinRotor& rotor = run_->rotor();
-  const dem::ToolPoseFollower& follower = tracker_->follower();
+bool DemSoilNode::stepDemTo(int64_t clock_ns) {
   const double target = dem_t0_ + tracker_->passSeconds(clock_ns);
-  double torque = 0.0, power = 0.0;
-  dem::Vec3 force = dem::Vec3::Zero(), moment = dem::Vec3::Zero();
-  long n = 0;
-  while (sim.time() + 0.5 * sim.dt() < target) {
-    if (phase_ == Phase::kPass) {
-      rotor.setPose(follower.poseAt(sim.time() + sim.dt() - dem_t0_), follower.linear(),
-                    follower.angular());
-    }
+  if (phase_ != Phase::kPass && phase_ != Phase::kLanding) {  // seeding: no rotor any more
+    dem::Simulation& sim = run_->sim();
     try {
-      sim.step();
+      while (sim.time() + 0.5 * sim.dt() < target) sim.step();
     } catch (const dem::DemError& e) {
-      ROS_FATAL("dem_soil: %s; the last good checkpoint is %s/node.ckpt", e.what(), dir_.c_str());
-      std::exit(1);
+      fail(std::string("dem_soil: ") + e.what());
+      return false;
     }
-    force += rotor.mesh->force;
-    moment += rotor.mesh->torque;
-    torque += rotor.mesh->axisTorque();
-    power += rotor.mesh->power();
-    ++n;
+    return true;
   }
-  if (n == 0 || phase_ != Phase::kPass) return;
+  dem::ToolLoad load;
+  try {
+    load = pass_->advanceTo(target);
+  } catch (const dem::DemError& e) {
+    fail(std::string("dem_soil: ") + e.what() + "; the last good checkpoint is " + dir_ +
+         "/node.ckpt");
+    return false;
+  }
+  if (load.steps == 0) return true;
   ros::Time stamp;
   stamp.fromNSec(static_cast<uint64_t>(clock_ns));
-  wrench_pub_.publish(toWrench(force / n, moment / n, stamp, bin_frame_));
+  wrench_pub_.publish(toWrench(load.force, load.moment, stamp, bin_frame_));
   ToolPower tp;
   tp.header.stamp = stamp;
   tp.header.frame_id = rotor_link_;
-  tp.axis_torque_nm = torque / n;
-  tp.power_w = power / n;
+  tp.axis_torque_nm = load.axis_torque;
+  tp.power_w = load.power;
+  tp.duration_s = static_cast<double>(load.steps) * run_->sim().dt();
   power_pub_.publish(tp);
-  torque_sum_ += torque / n;
-  power_sum_ += power / n;
-  force_sum_ += force / n;
-  omega_sum_ += follower.angular().norm();
-  ++samples_;
-  if (rotor.mesh->pose().translation().x() >= 0.0) {  // the speed over the bin, not the run-up
-    speed_sum_ += follower.linear().x();
-    ++speed_samples_;
-  }
+  return true;
 }
 
 void DemSoilNode::publishLive(const ros::Time& stamp) {
@@ -273,27 +288,24 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
     if (!sampleRotor()) {
       if (secondsSince(last_clock_sent_) > 0.2) publishClock();  // for nodes that started late
       if (secondsSince(waiting_since_) > tf_timeout_) {
-        ROS_FATAL(
-            "dem_soil: no transform %s -> %s at t = %.3f s within %.1f s (tf_timeout): is "
-            "tractor_kinematics_node running on /use_sim_time with the implement's "
-            "robot_state_publisher?",
-            odom_frame_.c_str(), rotor_link_.c_str(), clockTime().toSec(), tf_timeout_);
+        char why[500];
+        std::snprintf(why, sizeof why,
+                      "dem_soil: no transform %s -> %s at t = %.3f s within %.1f s (tf_timeout): "
+                      "is tractor_kinematics_node running on /use_sim_time with the implement's "
+                      "robot_state_publisher?",
+                      odom_frame_.c_str(), rotor_link_.c_str(), clockTime().toSec(), tf_timeout_);
         if (tracker_->follower().ready()) saveNodeCheckpoint("tf timeout", clock_ns_);
-        std::exit(1);
+        fail(why);
       }
       return;
     }
     if (tracker_->follower().ready() && clock_ns_ > tracker_->startNs()) {
       // The DEM moves up to the sample just taken: the rotor runs between the last two.
-      stepDemTo(clock_ns_);
+      if (!stepDemTo(clock_ns_)) return;
       ++chunks_;
-      const auto& rotor = run_->rotor();
-      const double x = rotor.mesh->pose().translation().x();
-      if (x >= rotor.x0 + run_->config().distance) {
-        rotor.lift();  // out of the soil: what was thrown lands before anything is measured
+      if (pass_->phase() != dem::SoilPass::Phase::kPass) {
         phase_ = Phase::kLanding;
-        land_until_ = run_->sim().time() + run_->config().land_s;
-        ROS_INFO("dem_soil: pass done at x = %.3f m of the bin; landing %.2f s", x,
+        ROS_INFO("dem_soil: pass done at pass time %.3f s; landing %.2f s", pass_->passTime(),
                  run_->config().land_s);
       }
       if (chunks_ % publish_every_ == 0) publishLive(clockTime());
@@ -305,8 +317,8 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
       }
     }
   } else if (phase_ == Phase::kLanding) {
-    stepDemTo(clock_ns_ + step_ns_);
-    if (run_->sim().time() + 0.5 * run_->sim().dt() >= land_until_) {
+    if (!stepDemTo(clock_ns_ + step_ns_)) return;
+    if (pass_->phase() == dem::SoilPass::Phase::kDone) {
       finishPass();
       phase_ = Phase::kLinger;
       if (seed_row_ > 0) {
@@ -353,10 +365,9 @@ bool DemSoilNode::flushProfiles() {
 }
 
 void DemSoilNode::finishPass() {
-  const dem::SoilBinResults res = run_->measure();
-  run_->writeAfter(res, dir_);
-  dem::writeVtk(run_->sim(), dir_ + "/frame_final.vtk");
-  dem::saveCheckpoint(run_->sim(), dir_ + "/final.ckpt");
+  dem::SoilBinResults res;
+  nlohmann::json& j = summary_;
+  j = pass_->finish(&res);
   const ros::Time stamp((clock_ns_ + step_ns_) * 1e-9);
   cloud_pub_.publish(toSurfaceCloud(res.surface, stamp, bin_frame_));
   heightmap_pub_.publish(toHeightmapMsg(res.surface, stamp, bin_frame_));
@@ -368,20 +379,10 @@ void DemSoilNode::finishPass() {
   const double breakage =
       res.clod_d.empty() ? 0.0 : quality::soilBreakageRate(res.clod_d, res.clod_m);
   clods_pub_.publish(toClodSizes(res.clod_d, res.clod_m, breakage, stamp, bin_frame_));
-  nlohmann::json& j = summary_;
-  j = run_->summary(res);
   j["source"] = "dem_soil_node";
   j["wall_s"] = secondsSince(wall0_);
-  j["mean_axis_torque_nm"] = samples_ ? torque_sum_ / samples_ : 0.0;
-  j["mean_power_w"] = samples_ ? power_sum_ / samples_ : 0.0;
-  const dem::Vec3 f = samples_ ? dem::Vec3(force_sum_ / samples_) : dem::Vec3::Zero();
-  j["mean_force_n"] = {f.x(), f.y(), f.z()};  // the soil's force on the rotor, bin frame
-  j["forward_speed_mps"] = speed_samples_ ? speed_sum_ / speed_samples_ : 0.0;
-  j["rotor_rpm"] = samples_ ? omega_sum_ / samples_ * 30.0 / M_PI : 0.0;
   j["clock_step_s"] = step_ns_ * 1e-9;
   j["profiles_published"] = res.profiles.size();
-  j["resumed_from"] =
-      resumed_from_.empty() ? nlohmann::json(nullptr) : nlohmann::json(resumed_from_);
   std::ofstream(dir_ + "/summary.json") << j.dump(2) << "\n";
   ROS_INFO("dem_soil: straw cleaning %s %%, flatness %.2f mm over %d lines, %.0f W",
            res.cleaning_percent ? std::to_string(*res.cleaning_percent).c_str() : "(no straw)",

@@ -174,7 +174,7 @@ class BadConfig(unittest.TestCase):
         with open(os.path.join(out, "node.ckpt"), "w") as f:
             f.write("not read: the state is checked first\n")
         with open(os.path.join(out, "node_state.json"), "w") as f:
-            json.dump({"phase": "pass", "rotor_pose_in_bin": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}, f)
+            json.dump({"pass": {"phase": "pass"}, "raw_samples": []}, f)
         rospy.set_param("/use_sim_time", True)
         try:
             self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),

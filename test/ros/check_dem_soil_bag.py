@@ -119,8 +119,16 @@ def check_run(bag, out, speed, rpm):
     power = [m.power_w for m in got["/soil/tool_power"]]
     if max(power) <= 0.0:
         fail("the rotor never delivered power to the soil")
-    if abs(sum(power) / len(power) - s["mean_power_w"]) > 1e-6 * max(1.0, abs(s["mean_power_w"])):
-        fail(f"mean of soil/tool_power {sum(power) / len(power)} W, report {s['mean_power_w']} W")
+    # Each message is the mean over its steps: weighted by their duration, the messages give
+    # the report's mean over every step of the pass.
+    span = [m.duration_s for m in got["/soil/tool_power"]]
+    if min(span) <= 0.0:
+        fail(f"a soil/tool_power message covers {min(span)} s")
+    mean = sum(p * d for p, d in zip(power, span)) / sum(span)
+    if abs(mean - s["mean_power_w"]) > 1e-6 * max(1.0, abs(s["mean_power_w"])):
+        fail(f"duration-weighted mean of soil/tool_power {mean} W, report {s['mean_power_w']} W")
+    if abs(sum(span) - s["pass_steps"] * s["dt"]) > 1e-9:
+        fail(f"soil/tool_power covers {sum(span)} s, the pass {s['pass_steps']} steps of {s['dt']} s")
     print(f"run ok: {len(lines)} profiles, flatness {s['flatness_mm']:.3f} mm, straw cleaning {eta:.2f} %, "
           f"{s['n_particles']} particles")
 

@@ -3,13 +3,25 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 namespace agri_machine_stack {
 namespace cli {
 
-/// Parses the command line and runs the chosen command: a parse error exits as CLI11 says, any
-/// other error prints "agri: error: ..." and returns 2.
+/// A command that ends with its own exit status (an interrupted run: 130) after unwinding,
+/// so that every file it writes is closed; runCli prints "agri: " and the message.
+class ExitStatus : public std::runtime_error {
+ public:
+  ExitStatus(int status, const std::string& what) : std::runtime_error(what), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
+
+/// Parses the command line and runs the chosen command: a parse error exits as CLI11 says,
+/// ExitStatus with its status, any other error prints "agri: error: ..." and returns 2.
 int runCli(CLI::App& app, int argc, char** argv);
 /// Registers `agri blade ...` on the app.
 void addBladeCommand(CLI::App& app);

@@ -27,6 +27,7 @@
 #include "agri_machine_stack/SeedDrop.h"
 #include "agri_machine_stack/dem/pass_tracker.hpp"
 #include "agri_machine_stack/dem/soil_bin_run.hpp"
+#include "agri_machine_stack/dem/soil_pass.hpp"
 #include "agri_machine_stack/dem/tool_pose_follower.hpp"
 
 namespace agri_machine_stack {
@@ -46,7 +47,11 @@ class DemSoilNode {
   bool sampleRotor();
   /// The bin frame on tf, once the tracker has laid the bin.
   void publishBinFrame(const ros::Time& t);
-  void stepDemTo(int64_t clock_ns);
+  /// Moves the DEM to the clock's time: the pass (dem::SoilPass) with the tool's load
+  /// published, or after it only the soil and seeds. False when the DEM failed (the node stops).
+  bool stepDemTo(int64_t clock_ns);
+  /// Stops the node with exit status 1 (ros::shutdown from the callback; see run_node.hpp).
+  void fail(const std::string& why);
   void publishClock();
   void publishLive(const ros::Time& stamp);
   void finishPass();
@@ -73,7 +78,8 @@ class DemSoilNode {
   ros::NodeHandle nh_;
   std::unique_ptr<dem::SoilBinRun> run_;
   std::unique_ptr<dem::PassTracker>
-      tracker_;  ///< the pass's poses and clock, once the bed is built
+      tracker_;                          ///< the pass's poses and clock, once the bed is built
+  std::unique_ptr<dem::SoilPass> pass_;  ///< the pass loop, the same as `agri dem run`'s
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
@@ -94,18 +100,16 @@ class DemSoilNode {
   // State.
   Phase phase_ = Phase::kPass;
   double dem_t0_ = 0.0;  ///< DEM time at pass clock 0
-  double land_until_ = 0.0, linger_until_ = 0.0, next_ckpt_ = 0.0;
+  double linger_until_ = 0.0, next_ckpt_ = 0.0;
+  bool failed_ = false;
   std::chrono::steady_clock::time_point waiting_since_, wall0_;
   std::chrono::steady_clock::time_point last_clock_sent_;
-  long chunks_ = 0, samples_ = 0, speed_samples_ = 0;
-  double torque_sum_ = 0.0, power_sum_ = 0.0, speed_sum_ = 0.0, omega_sum_ = 0.0;
-  dem::Vec3 force_sum_ = dem::Vec3::Zero();
-  std::string resumed_from_;
+  long chunks_ = 0;
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
-  std::optional<Eigen::Isometry3d> resume_pose_;  ///< the rotor in the bin at the checkpoint
-  int64_t resume_next_tick_ns_ = 0;               ///< pass clock of the tick after the checkpoint
-  std::vector<dem::RawSample> resume_samples_;    ///< the checkpoint's last two rotor samples
-  double dem_resumed_at_ = 0.0;                   ///< DEM time (s) this run started from
+  nlohmann::json resume_pass_;                              ///< the pass's state at the checkpoint
+  int64_t resume_next_tick_ns_ = 0;             ///< pass clock of the tick after the checkpoint
+  std::vector<dem::RawSample> resume_samples_;  ///< the checkpoint's last two rotor samples
+  double dem_resumed_at_ = 0.0;                 ///< DEM time (s) this run started from
   std::chrono::steady_clock::time_point first_transform_wall_;  ///< the rotor first seen in tf
   nlohmann::json summary_;  ///< the report (summary.json), the seeding added when it ends
 
