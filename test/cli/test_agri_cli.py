@@ -473,8 +473,9 @@ class DemCli(Base):
     # The files of a pass that a resume must give exactly as the uninterrupted pass does.
     PASS_FILES = ("tool.csv", "tool_parts.csv", "frame_0.vtk", "frame_1.vtk", "frame_final.vtk",
                   "final.ckpt", "heightmap_after.csv", "straw_after.csv", "clods.csv")
-    # Summary keys that may differ: the wall clock, the file names, and what says it resumed.
-    RUN_KEYS = ("wall_s", "pass_particle_steps_per_s", "resumed_from", "scenario")
+    # Summary keys that may differ: the wall clock, the file names, what says it resumed, and
+    # whether this run poured the bed or found it in the cache.
+    RUN_KEYS = ("wall_s", "pass_particle_steps_per_s", "resumed_from", "scenario", "bed_from_cache")
 
     def assert_same_pass(self, full, cut):
         for name in self.PASS_FILES:

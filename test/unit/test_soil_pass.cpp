@@ -1,0 +1,206 @@
+// dem::SoilPass on the tiny bin of test/data/dem_tiny.yaml, its pass shortened to 8 cm: when
+// the rotor is lifted, how long the soil lands, the rows and frames it writes, the means
+// against the power balance, and a pass saved half-way and resumed in a new engine.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "agri_machine_stack/dem/checkpoint.hpp"
+#include "agri_machine_stack/dem/soil_pass.hpp"
+#include "test_dir.hpp"
+
+using namespace agri_machine_stack::dem;
+
+namespace {
+
+constexpr double kSpeed = 1.09, kRpm = 281.5, kDistance = 0.08, kLand = 0.02;
+
+/// The tiny scenario with its output in `name` and the test's own bed cache.
+std::string scenario(const std::string& name) {
+  const std::string dir = agri_test::tempDir() + "/" + name;
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + ".yaml";
+  std::ofstream(file)
+      << "materials: " << AMS_SOURCE_DIR << "/config/dem/materials_vrt.yaml\n"
+      << "seed: 3\n"
+      << "bed: {length: 0.16, width: 0.12, tilled_depth: 0.03, pan_depth: 0.01}\n"
+      << "settle: {ke_per_particle: 1.0e-8, max_time: 0.2, straw_time: 0.03}\n"
+      << "straw: {mass_per_area: 0.74962, lengths: [0.05], diameter: 0.008}\n"
+      << "tool: {radius: 0.05, blades: 2, blade_height: 0.1, blade_width: 0.03, rpm: " << kRpm
+      << ", speed: " << kSpeed << ", depth: 0.02, start_x: -0.06, y: 0.06}\n"
+      << "run: {distance: " << kDistance
+      << ", strip_width: 0.12, box_length: 0.05, land_s: " << kLand << "}\n"
+      << "output: {dir: " << dir
+      << ", heightmap_cell: 0.01, vtk_frames: 2, bed_cache: " << agri_test::tempDir() << "/beds}\n";
+  return file;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+SoilPass::Options options(const SoilBinRun& run) {
+  SoilPass::Options o;
+  o.dir = run.config().dir;
+  o.vtk_frames = run.config().vtk_frames;
+  o.checkpoint_every_s = 0.0;
+  return o;
+}
+
+SoilPass::PoseSource byScenario(SoilBinRun& run) {
+  const BinRotor* r = &run.rotor();
+  return [r](double t) { r->place(t); };
+}
+
+/// Summary less what depends on the wall clock, on where the pass was resumed from and on
+/// whether this run poured the bed or found it in the cache; as text (a layer too thin to
+/// measure has a NaN porosity, written null, and NaN never equals itself).
+std::string figures(nlohmann::json j) {
+  for (const char* k : {"pass_particle_steps_per_s", "resumed_from", "scenario", "bed_from_cache"})
+    j.erase(k);
+  return j.dump();
+}
+
+}  // namespace
+
+TEST(SoilPass, LiftsAfterTheDistanceLandsAndBalancesThePower) {
+  SoilBinRun run(loadSoilBinConfig(scenario("whole")));
+  run.prepare();
+  SoilPass pass(run, byScenario(run), options(run));
+  pass.begin();
+  const double dt = run.sim().dt(), t0 = run.passStart();
+  // In chunks of 10 ms, as dem_soil_node steps it: the chunks' means weighted by their steps
+  // add up to the whole pass's.
+  double power_steps = 0.0;
+  long steps = 0;
+  for (double t = t0 + 0.01; pass.phase() != SoilPass::Phase::kDone; t += 0.01) {
+    const ToolLoad l = pass.advanceTo(t);
+    power_steps += l.power * l.steps;
+    steps += l.steps;
+  }
+  const nlohmann::json j = pass.finish();
+  const long n = j.at("pass_steps").get<long>();
+  EXPECT_EQ(steps, n);
+  EXPECT_NEAR(power_steps / n, j.at("mean_power_w").get<double>(),
+              1e-9 * std::abs(power_steps / n));
+  // The rotor works while its axis is short of x0 + distance: distance / speed of pass
+  // clock, one step either way.
+  EXPECT_NEAR(n * dt, kDistance / kSpeed, 1.0001 * dt);
+  // The soil lands for land_s after the lift.
+  EXPECT_NEAR(run.sim().time() - t0 - n * dt, kLand, 1.0001 * dt);
+  EXPECT_NEAR(j.at("forward_speed_mps").get<double>(), kSpeed, 1e-9);
+  EXPECT_NEAR(j.at("rotor_rpm").get<double>(), kRpm, 1e-6);
+  // The power the blades deliver is -(F . v + T_axis w) at every step; at constant speeds
+  // the means obey the same balance.
+  const double w = kRpm * M_PI / 30.0;
+  const double p = j.at("mean_power_w").get<double>();
+  EXPECT_GT(p, 1.0);  // the blades work soil
+  EXPECT_NEAR(p,
+              -(j.at("mean_force_n").at(0).get<double>() * kSpeed +
+                j.at("mean_axis_torque_nm").get<double>() * w),
+              1e-6 * p);
+  // tool.csv: a header and a row every 2 ms of the pass (to a step), the first at 2 ms.
+  std::ifstream csv(run.config().dir + "/tool.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w");
+  double last = 0.0;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_NEAR(t - last, 0.002, 1.0001 * dt) << "row " << rows;
+    last = t;
+    ++rows;
+  }
+  EXPECT_EQ(rows, static_cast<int>(std::floor(kDistance / kSpeed / 0.002)));
+  // Two frames over the distance (at its start and half-way) and the final one.
+  EXPECT_EQ(j.at("vtk_frames_written").get<int>(), 2);
+  for (const char* f : {"frame_0.vtk", "frame_1.vtk", "frame_final.vtk", "final.ckpt"})
+    EXPECT_TRUE(std::filesystem::exists(run.config().dir + "/" + f)) << f;
+  EXPECT_TRUE(j.at("resumed_from").is_null());
+}
+
+TEST(SoilPass, AResumedPassEndsAsTheUninterruptedOne) {
+  nlohmann::json whole;
+  std::string whole_dir;
+  {
+    SoilBinRun run(loadSoilBinConfig(scenario("uncut")));
+    run.prepare();
+    SoilPass pass(run, byScenario(run), options(run));
+    pass.begin();
+    pass.runToEnd();
+    whole = pass.finish();
+    whole_dir = run.config().dir;
+  }
+  const std::string cfg = scenario("cut");
+  std::string ckpt, early;
+  {
+    SoilBinRun run(loadSoilBinConfig(cfg));
+    run.prepare();
+    SoilPass pass(run, byScenario(run), options(run));
+    pass.begin();
+    pass.advanceTo(run.passStart() + 0.02);
+    early = pass.save("early");
+    pass.advanceTo(run.passStart() + 0.04);
+    ckpt = pass.save("half");
+    pass.advanceTo(run.passStart() + 0.05);  // rows after the checkpoint: cut off on resume
+  }
+  SoilBinRun run(loadSoilBinConfig(cfg));
+  run.prepare();
+  SoilPass pass(run, byScenario(run), options(run));
+  pass.resume(ckpt, SoilPass::readState(ckpt));
+  EXPECT_NE(pass.resumedFrom().find(ckpt), std::string::npos);
+  EXPECT_TRUE(pass.runToEnd());
+  const nlohmann::json resumed = pass.finish();
+  EXPECT_EQ(figures(resumed), figures(whole));
+  for (const char* f : {"tool.csv", "tool_parts.csv", "frame_0.vtk", "frame_1.vtk",
+                        "frame_final.vtk", "final.ckpt"}) {
+    EXPECT_TRUE(slurp(whole_dir + "/" + f) == slurp(run.config().dir + "/" + f)) << f;
+  }
+}
+
+TEST(SoilPass, AStateThatDoesNotFitIsRefusedNamingTheFile) {
+  const std::string cfg = scenario("bad");
+  SoilBinRun run(loadSoilBinConfig(cfg));
+  run.prepare();
+  const std::string dir = run.config().dir;
+  SoilPass pass(run, byScenario(run), options(run));
+  pass.begin();
+  pass.advanceTo(run.passStart() + 0.005);
+  const std::string a = pass.save("a");
+  pass.advanceTo(run.passStart() + 0.01);
+  const std::string b = pass.save("b");
+  auto refused = [](const std::function<void()>& f, const std::string& want) {
+    try {
+      f();
+      ADD_FAILURE() << "not refused: " << want;
+    } catch (const DemError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  };
+  // No state beside the checkpoint, and a state that is not JSON.
+  std::filesystem::copy_file(a, dir + "/lone.ckpt");
+  refused([&] { SoilPass::readState(dir + "/lone.ckpt"); }, dir + "/lone.pass.json: missing");
+  std::ofstream(dir + "/lone.pass.json") << "{ not json";
+  refused([&] { SoilPass::readState(dir + "/lone.ckpt"); }, dir + "/lone.pass.json: not JSON");
+  // The state of b with the engine of a: another checkpoint's.
+  refused([&] { pass.resume(a, SoilPass::readState(b)); }, "dem_time_s");
+  // tool.csv shorter than it was at the checkpoint.
+  std::ofstream(dir + "/tool.csv") << "t_s\n";
+  refused([&] { pass.resume(b, SoilPass::readState(b)); }, dir + "/tool.csv: 4 bytes");
+  // A phase this class never writes.
+  nlohmann::json s = SoilPass::readState(a);
+  s["phase"] = "ploughing";
+  loadCheckpoint(run.sim(), a);
+  refused([&] { pass.restore(s, "edited.json", a); }, "edited.json: phase \"ploughing\"");
+  // A missing key names the file.
+  s = SoilPass::readState(a);
+  s.erase("sums");
+  refused([&] { pass.restore(s, "edited.json", a); }, "edited.json: not a soil pass state");
+}
