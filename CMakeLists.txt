@@ -13,6 +13,20 @@ option(AMS_WERROR "warnings are errors (CI)" OFF)
 if(AMS_WERROR)
   add_compile_options(-Werror)
 endif()
+# scripts/test --sanitize: AddressSanitizer and UndefinedBehaviorSanitizer in a tree of their
+# own (Debug at -O1, so Eigen's asserts are on and the DEM tests still run in minutes). Any
+# finding stops the program (no recovery), so a test that triggers one fails.
+option(AMS_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(AMS_SANITIZE)
+  # GCC 12 warns "may be used uninitialized" inside libstdc++'s std::regex once the
+  # sanitizers instrument it (a known false positive): that one warning is off here.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The install space goes under the build folder unless asked for elsewhere (as catkin_make's
 # workspace/install): a plain `cmake --install` never writes into /usr/local.

@@ -37,15 +37,22 @@ foreach(t ${AMS_UNIT_TESTS})
   endforeach()
   target_link_libraries(${t} ${_lib} GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE AMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # scripts/test --sanitize runs the tests labelled unit and cli.
+  set_tests_properties(_ctest_${PROJECT_NAME}_gtest_${t} PROPERTIES LABELS unit)
 endforeach()
 target_link_libraries(test_row_unit_simulator ams_planter)
 
 include(test/rostests.cmake)
+include(test/fuzz/fuzz.cmake)
 
 # The agri command line end to end: each script under test/cli with the built agri.
+# A sanitizer build (AMS_SANITIZE) runs several times slower: its limits are AMS_TIMEOUT_SCALE
+# times longer.
+set(AMS_TIMEOUT_SCALE 1 CACHE STRING "factor on the CLI tests' time limits")
 function(ams_cli_test name script timeout)
   add_test(NAME ${name} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/cli/${script})
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT
+  math(EXPR limit "${timeout} * ${AMS_TIMEOUT_SCALE}")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${limit} LABELS cli ENVIRONMENT
     "AGRI=${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/agri;AMS_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages:/usr/lib/python3/dist-packages")
 endfunction()
 # JSON outputs and failure messages.

@@ -121,9 +121,7 @@ void writeStraw(const Simulation& sim, const std::string& path) {
   }
 }
 
-}  // namespace
-
-SoilBinConfig loadSoilBinConfig(const std::string& file) {
+SoilBinConfig readSoilBinConfig(const std::string& file) {
   YAML::Node sc;
   try {
     sc = YAML::LoadFile(file);
@@ -183,7 +181,11 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
   if (const YAML::Node sw = sc["straw"]) {
     c.has_straw = true;
     c.straw.mass_per_area = num(sw, "mass_per_area", c.straw.mass_per_area, file, "straw");
-    if (sw["lengths"]) c.straw.lengths = sw["lengths"].as<std::vector<double>>();
+    try {
+      if (sw["lengths"]) c.straw.lengths = sw["lengths"].as<std::vector<double>>();
+    } catch (const YAML::Exception&) {
+      throw DemError(file + ": straw.lengths must be a list of numbers (m)");
+    }
     c.straw.diameter = num(sw, "diameter", c.straw.diameter, file, "straw");
     c.straw.x1 = bed.length;
     c.straw.y1 = bed.width;
@@ -242,6 +244,18 @@ SoilBinConfig loadSoilBinConfig(const std::string& file) {
     c.seeding = g;
   }
   return c;
+}
+
+}  // namespace
+
+SoilBinConfig loadSoilBinConfig(const std::string& file) {
+  // A value of another YAML type than the key wants, wherever the checks above did not
+  // catch it, still names the file.
+  try {
+    return readSoilBinConfig(file);
+  } catch (const YAML::Exception& e) {
+    throw DemError(file + ": " + e.what());
+  }
 }
 
 void requireStableBonds(Simulation& sim, const std::string& materials) {

@@ -9,8 +9,8 @@ set -eo pipefail
 src="${1:?usage: dem_soil_bin.sh SOURCE_DIR WORK_DIR}"
 work="${2:?}"
 rm -rf "$work" && mkdir -p "$work"
-port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://localhost:$port"
+# Each launch joins a fresh master of the test's own (roslaunch then starts none).
+source "$src/test/ros/own_master.bash"
 check="/usr/bin/python3 $src/test/ros/check_dem_soil_bag.py"
 # Each launch ends by itself; the limit only stops a hung one. Alone on 2 cores the PLANT run
 # takes 176 s; beside the other heavy tests in ctest -j2 it has taken over 240 s.
@@ -18,7 +18,7 @@ limit=480
 soil_bin() {  # log_name output_dir [launch args]
   local log="$work/$1.log" out="$2"
   shift 2
-  timeout "$limit" roslaunch -p "$port" agri_machine_stack sim_vrt_soil_bin.launch \
+  with_own_master "$work" timeout "$limit" roslaunch agri_machine_stack sim_vrt_soil_bin.launch \
     scenario:="$src/test/data/dem_tiny_node.yaml" working_depth:=0.02 output_dir:="$out" "$@" > "$log" 2>&1 \
     || { tail -n 40 "$log"; return 1; }
 }
@@ -33,10 +33,10 @@ $check repeat "$work/full.bag" "$work/cut.bag" 0.5
 soil_bin resumed "$work/cut" resume:=true
 $check restart "$work/full" "$work/cut"
 
-timeout 240 roslaunch -p "$port" agri_machine_stack replay_field_trial.launch bag:="$work/full.bag" \
+with_own_master "$work" timeout 240 roslaunch agri_machine_stack replay_field_trial.launch bag:="$work/full.bag" \
   report_dir:="$work/replay" rate:=2 > "$work/replay.log" 2>&1 || { tail -n 30 "$work/replay.log"; exit 1; }
 $check replay "$work/full" "$work/replay"
-timeout "$limit" roslaunch -p "$port" agri_machine_stack sim_plant_soil_bin.launch \
+with_own_master "$work" timeout "$limit" roslaunch agri_machine_stack sim_plant_soil_bin.launch \
   scenario:="$src/test/data/dem_tiny_plant_node.yaml" working_depth:=0.01 output_dir:="$work/plant" \
   record:="$work/plant.bag" > "$work/plant.log" 2>&1 || { tail -n 40 "$work/plant.log"; exit 1; }
 cp "$work/plant.bag" "$work/plant/pass.bag"

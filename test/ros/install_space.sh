@@ -19,7 +19,8 @@ esac
 # An install space inside the source tree shows roslaunch every launch file twice (it walks
 # the package folder): it is removed again when the test ends, and the test runs alone.
 rm -rf "$prefix"
-trap 'rm -rf "$prefix"' EXIT
+source "$src/test/ros/own_master.bash"
+trap 'stop_own_master; rm -rf "$prefix"' EXIT
 cmake --install "$build" > "$work/install.log" 2>&1 || { tail -n 20 "$work/install.log"; exit 1; }
 for d in launch config urdf scripts; do
   [ -d "$prefix/share/agri_machine_stack/$d" ] || { echo "not installed: share/agri_machine_stack/$d"; exit 1; }
@@ -33,19 +34,21 @@ for f in "$prefix"/lib/agri_machine_stack/* "$prefix"/lib/libams_*.so; do
   fi
 done
 [ "$n" -ge 14 ] || { echo "only $n programs and libraries installed"; ls -R "$prefix/lib"; exit 1; }
-port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
+# The master is the system's roscore, of this test's own; everything else comes from the
+# install space.
+ROS_HOME="$work/ros_home" ROS_HOSTNAME=localhost own_master "$work"
 # A clean environment: nothing of the build or the source on any path.
-env -i HOME="$work" PATH=/usr/bin:/bin LANG=C.UTF-8 PREFIX="$prefix" WORK="$work" PORT="$port" \
+env -i HOME="$work" PATH=/usr/bin:/bin LANG=C.UTF-8 PREFIX="$prefix" WORK="$work" MASTER="$ROS_MASTER_URI" \
   BAG="$src/test/data/sample_trial.bag" bash -c '
   set -eo pipefail
   export _CATKIN_SETUP_DIR="$PREFIX"
   source "$PREFIX/setup.bash"
-  export ROS_HOME="$WORK/ros_home" ROS_HOSTNAME=localhost ROS_MASTER_URI="http://localhost:$PORT"
+  export ROS_HOME="$WORK/ros_home" ROS_HOSTNAME=localhost ROS_MASTER_URI="$MASTER"
   cd "$WORK"
   found=$(/usr/bin/python3 -c "import rospkg; print(rospkg.RosPack().get_path(\"agri_machine_stack\"))")
   [ "$found" = "$PREFIX/share/agri_machine_stack" ] || { echo "the package resolves to $found"; exit 1; }
   "$PREFIX/lib/agri_machine_stack/agri" bag report "$BAG" --out offline > /dev/null
-  timeout 120 roslaunch -p "$PORT" agri_machine_stack replay_field_trial.launch bag:="$BAG" \
+  timeout 120 roslaunch agri_machine_stack replay_field_trial.launch bag:="$BAG" \
     report_dir:="$WORK/live" rate:=20 > live.log 2>&1 || { tail -n 30 live.log; exit 1; }
 '
 /usr/bin/python3 - "$work" <<'PY'

@@ -7,13 +7,13 @@ src="${1:?usage: replay_roundtrip.sh SOURCE_DIR WORK_DIR AGRI}"
 work="${2:?}"
 agri="${3:?}"
 mkdir -p "$work"
-port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://localhost:$port"
+# Each launch joins a fresh master of the test's own (roslaunch then starts none).
+source "$src/test/ros/own_master.bash"
 run() {  # bag report_dir [rate [launch args...]]
   local bag="$1" dir="$2" rate="${3:-4}"
   shift $(($# < 3 ? $# : 3))
   rm -rf "$dir"
-  timeout 120 roslaunch -p "$port" agri_machine_stack replay_field_trial.launch bag:="$bag" \
+  with_own_master "$work" timeout 120 roslaunch agri_machine_stack replay_field_trial.launch bag:="$bag" \
     report_dir:="$dir" rate:="$rate" "$@" > "$dir.log" 2>&1 || { tail -n 30 "$dir.log"; return 1; }
 }
 run "$src/test/data/sample_trial.bag" "$work/sample"

@@ -1,0 +1,1 @@
+speed_mps: 1.09x
