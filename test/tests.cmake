@@ -53,7 +53,7 @@ function(ams_cli_test name script timeout)
   add_test(NAME ${name} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/cli/${script})
   math(EXPR limit "${timeout} * ${AMS_TIMEOUT_SCALE}")
   set_tests_properties(${name} PROPERTIES TIMEOUT ${limit} LABELS cli ENVIRONMENT
-    "AGRI=${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/agri;AMS_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages:/usr/lib/python3/dist-packages")
+    "AMS_TIMEOUT_SCALE=${AMS_TIMEOUT_SCALE};AGRI=${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/agri;AMS_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages:/usr/lib/python3/dist-packages")
 endfunction()
 # JSON outputs and failure messages.
 ams_cli_test(agri_cli test_agri_cli.py 300)

@@ -17,8 +17,12 @@ SRC = os.environ.get("AMS_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "
 BBD = os.path.join(SRC, "test", "data", "vrt_bbd.csv")
 
 
+# A sanitizer build runs several times slower (scripts/test --sanitize): its limits scale.
+TIMEOUT_SCALE = float(os.environ.get("AMS_TIMEOUT_SCALE", "1"))
+
+
 def agri(*args, ok=True, timeout=120):
-    p = subprocess.run([AGRI, *args], capture_output=True, text=True, timeout=timeout)
+    p = subprocess.run([AGRI, *args], capture_output=True, text=True, timeout=timeout * TIMEOUT_SCALE)
     if ok and p.returncode != 0:
         raise AssertionError(f"agri {' '.join(args)} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
     return p
@@ -498,12 +502,12 @@ class DemCli(Base):
         p = subprocess.Popen([AGRI, "dem", "run", scen], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True)
         state = os.path.join(out, "checkpoint.pass.json")
-        deadline = time.monotonic() + 90
+        deadline = time.monotonic() + 90 * TIMEOUT_SCALE
         while not os.path.exists(state) and p.poll() is None and time.monotonic() < deadline:
             time.sleep(0.05)
-        self.assertTrue(os.path.exists(state), "no periodic checkpoint within 90 s")
+        self.assertTrue(os.path.exists(state), "no periodic checkpoint in time")
         p.send_signal(sig)
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=60 * TIMEOUT_SCALE)
         self.assertEqual(p.returncode, 130, err)
         ckpt = os.path.join(out, "interrupted.ckpt")
         self.assertIn(f"checkpoint {ckpt}", err)

@@ -6,13 +6,29 @@
 #include "fuzz_target.hpp"
 
 namespace agri_fuzz {
+namespace {
+
+/// This process's folder of inputs, removed when the program ends.
+struct InputDir {
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("agri_fuzz-" + std::to_string(::getpid()));
+  InputDir() { std::filesystem::create_directories(path); }
+  ~InputDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+const std::filesystem::path& inputDir() {
+  static const InputDir dir;
+  return dir.path;
+}
+
+}  // namespace
 
 TempInput::TempInput(const uint8_t* data, size_t size, const char* suffix) {
   static int n = 0;
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("agri_fuzz-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  path_ = (dir / ("input" + std::to_string(n++) + suffix)).string();
+  path_ = (inputDir() / ("input" + std::to_string(n++) + suffix)).string();
   std::ofstream(path_, std::ios::binary)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
 }
