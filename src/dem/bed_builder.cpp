@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "agri_machine_stack/dem/energy.hpp"
 #include "agri_machine_stack/dem/neighbor_list.hpp"
 
 namespace agri_machine_stack {
@@ -249,7 +250,8 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
     if (settle(at, opt.settle_ke, opt.settle_max) >= opt.settle_max - 0.5 * at.dt()) {
       std::cerr << "[dem] warning: the " << name
                 << " layer has not settled within settle.max_time = " << opt.settle_max
-                << " s (mean kinetic energy " << fmt(at.kineticEnergy() / at.particles().size())
+                << " s (mean kinetic energy "
+                << fmt(EnergyAccount::kineticOf(at) / at.particles().size())
                 << " J per particle, settle.ke_per_particle = " << opt.settle_ke << " J)\n";
     }
   };
@@ -316,8 +318,12 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
       for (const auto& w : sim.walls()) gentle.addWall(w);
       gentle.particles() = below;
       pour(gentle);
-      sim.restore(gentle.particles(), {}, t_layer + gentle.time(), step_layer + gentle.stepCount(),
-                  sim.dt());
+      Simulation::SavedState st;
+      st.particles = gentle.particles();
+      st.time = t_layer + gentle.time();
+      st.step = step_layer + gentle.stepCount();
+      st.dt = sim.dt();
+      sim.restore(std::move(st));
       settleOrWarn(sim, name);  // under full gravity
       const double again = measure(sim);
       std::cerr << "[dem] " << name << " layer poured again under " << fmt(g) << " g: porosity "
@@ -360,8 +366,12 @@ PouredBed pourBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int wa
       std::fill(q.wx.begin(), q.wx.end(), 0.0);
       std::fill(q.wy.begin(), q.wy.end(), 0.0);
       std::fill(q.wz.begin(), q.wz.end(), 0.0);
-      sim.restore(loose.particles(), {}, sim.time() + elapsed,
-                  sim.stepCount() + static_cast<long>(elapsed / sim.dt()), sim.dt());
+      Simulation::SavedState st;
+      st.particles = loose.particles();
+      st.time = sim.time() + elapsed;
+      st.step = sim.stepCount() + static_cast<long>(elapsed / sim.dt());
+      st.dt = sim.dt();
+      sim.restore(std::move(st));
       settleOrWarn(sim, name);
       rep.reached = measure(sim);
       rep.compacted = true;

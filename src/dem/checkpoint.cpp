@@ -237,7 +237,9 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     throw DemError(path + ": checkpoint has " + std::to_string(nc) + " clumps, the run has " +
                    std::to_string(sim.clumps().size()));
   }
-  for (auto& c : sim.clumps()) {
+  Simulation::SavedState st;
+  st.clumps.resize(nc);
+  for (ClumpMotion& c : st.clumps) {
     for (int k = 0; k < 3; ++k) c.x[k] = r.get<double>();
     for (int k = 0; k < 3; ++k) c.v[k] = r.get<double>();
     const double qw = r.get<double>(), qx = r.get<double>(), qy = r.get<double>(),
@@ -247,25 +249,26 @@ void loadCheckpoint(Simulation& sim, const std::string& path) {
     for (int k = 0; k < 3; ++k) c.force[k] = r.get<double>();
     for (int k = 0; k < 3; ++k) c.torque[k] = r.get<double>();
   }
-  const double t = r.get<double>();
-  const int64_t step = r.get<int64_t>();
-  const double dt = r.get<double>();
-  if (sim.options().dt > 0 && dt != sim.options().dt) {
-    throw DemError(path + ": checkpoint dt " + std::to_string(dt) + " s differs from the run's " +
-                   std::to_string(sim.options().dt) + " s");
+  st.time = r.get<double>();
+  st.step = r.get<int64_t>();
+  st.dt = r.get<double>();
+  if (sim.options().dt > 0 && st.dt != sim.options().dt) {
+    throw DemError(path + ": checkpoint dt " + std::to_string(st.dt) +
+                   " s differs from the run's " + std::to_string(sim.options().dt) + " s");
   }
   if (p.size() != sim.particles().size()) {
     throw DemError(path + ": checkpoint has " + std::to_string(p.size()) +
                    " particles, the run has " + std::to_string(sim.particles().size()));
   }
-  sim.restore(std::move(p), std::move(hist), t, step, dt, std::move(frozen));
-  for (size_t k = 0; k < bond_ends.size(); ++k) {
-    Bond& b = sim.bonds()[k];
-    if (b.i != bond_ends[k].first || b.j != bond_ends[k].second) {
-      throw DemError(path + ": checkpoint bonds differ from the run's (bond " + std::to_string(k) +
-                     ")");
-    }
-    b.state = bond_states[k];
+  st.particles = std::move(p);
+  st.history = std::move(hist);
+  st.frozen = std::move(frozen);
+  st.bond_ends = std::move(bond_ends);
+  st.bond_states = std::move(bond_states);
+  try {
+    sim.restore(std::move(st));
+  } catch (const DemError& e) {
+    throw DemError(path + ": " + e.what());
   }
 }
 

@@ -655,41 +655,5 @@ void Simulation::run(long steps) {
   for (long k = 0; k < steps; ++k) step();
 }
 
-double Simulation::kineticEnergy() const {
-  double e = 0.0;
-  for (const auto& c : clumps_) e += 0.5 * c.mass * c.v.squaredNorm() + c.rotationalEnergy();
-  for (size_t i = 0; i < p_.size(); ++i) {
-    if (i < clump_of_.size() && clump_of_[i] >= 0) continue;
-    e += 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
-    e +=
-        0.5 / p_.inv_inertia[i] * (p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i]);
-  }
-  return e;
-}
-
-double Simulation::totalEnergy() const {
-  double e = kineticEnergy();
-  for (const auto& c : clumps_) e -= c.mass * opt_.gravity.dot(c.x);
-  for (size_t i = 0; i < p_.size(); ++i) {
-    if (i < clump_of_.size() && clump_of_[i] >= 0) continue;
-    e -= p_.mass[i] * opt_.gravity.dot(p_.position(i));
-  }
-  for (const auto& pr : nl_->pairs()) {
-    const uint32_t i = pr.first, j = pr.second;
-    const double ov = p_.radius[i] + p_.radius[j] - (p_.position(i) - p_.position(j)).norm();
-    if (ov > 0) {
-      const double re = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-      e += hertzEnergy(mat_.pair(p_.species[i], p_.species[j]), re, ov);
-    }
-  }
-  for (size_t i = 0; i < p_.size(); ++i) {
-    for (const auto& w : walls_) {
-      const double ov = p_.radius[i] - (p_.position(i) - w.point).dot(w.normal);
-      if (ov > 0) e += hertzEnergy(mat_.pair(p_.species[i], w.species), p_.radius[i], ov);
-    }
-  }
-  return e;
-}
-
 }  // namespace dem
 }  // namespace agri_machine_stack

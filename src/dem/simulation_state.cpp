@@ -9,9 +9,26 @@
 namespace agri_machine_stack {
 namespace dem {
 
-void Simulation::restore(Particles p, History h, double t, long step, double dt,
-                         std::vector<uint8_t> frozen) {
+void Simulation::restore(SavedState s) {
+  Particles& p = s.particles;
   if (p.size() == 0) throw DemError("restore: no particles");
+  if (!s.clumps.empty() && s.clumps.size() != clumps_.size())
+    throw DemError("restore: " + std::to_string(s.clumps.size()) + " clumps saved, the run has " +
+                   std::to_string(clumps_.size()));
+  if (s.bond_ends.size() != s.bond_states.size() ||
+      (!s.bond_ends.empty() && s.bond_ends.size() != bonds_.size()))
+    throw DemError("restore: " + std::to_string(s.bond_ends.size()) + " bonds saved, the run has " +
+                   std::to_string(bonds_.size()));
+  for (size_t k = 0; k < s.clumps.size(); ++k) {
+    Clump& c = clumps_[k];
+    const ClumpMotion& m = s.clumps[k];
+    c.x = m.x;
+    c.v = m.v;
+    c.q = m.q;
+    c.angular_momentum = m.angular_momentum;
+    c.force = m.force;
+    c.torque = m.torque;
+  }
   if (p.id.size() != p.size()) {
     p.id.resize(p.size());
     for (size_t k = 0; k < p.id.size(); ++k) p.id[k] = static_cast<uint32_t>(k);
@@ -33,15 +50,13 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt,
   p_ = std::move(p);
   // Lost particles are found again below (outside the domain, parked) before the list.
   lost_.clear();
-  lost_count_ = 0;
-  lost_mass_ = 0.0;
   moves_dirty_ = true;
-  t_ = t;
-  step_ = step;
-  dt_ = dt;
+  t_ = s.time;
+  step_ = s.step;
+  dt_ = s.dt;
   makeNeighborList();
-  if (frozen.size() == p_.size()) {
-    frozen_ = std::move(frozen);
+  if (s.frozen.size() == p_.size()) {
+    frozen_ = std::move(s.frozen);
   } else {
     updateActiveRegion();
   }
@@ -50,7 +65,15 @@ void Simulation::restore(Particles p, History h, double t, long step, double dt,
   wall_shear_.assign(p_.size() * walls_.size(), Vec3::Zero());
   wall_held_.assign(p_.size() * walls_.size(), 0);
   tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
-  applyHistory(h);
+  applyHistory(s.history);
+  // The bonds now stand in the saved run's order: their ends must be the saved ones.
+  for (size_t k = 0; k < s.bond_ends.size(); ++k) {
+    Bond& b = bonds_[k];
+    if (b.i != s.bond_ends[k].first || b.j != s.bond_ends[k].second)
+      throw DemError("restore: the saved bonds differ from the run's (bond " + std::to_string(k) +
+                     ")");
+    b.state = s.bond_states[k];
+  }
 }
 
 void Simulation::applyHistory(const History& h) {
@@ -116,7 +139,7 @@ void Simulation::reorderByCell() {
   rows(wall_held_, walls_.size());
   rows(tool_shear_, tools_.size());
   rows(frozen_, 1);
-  if (lost_.size() == n) rows(lost_, 1);
+  lost_.reorder(order);
   p_.permute(order);
   remapTopology(to_new);
   makeNeighborList();

@@ -6,6 +6,8 @@
 #include <map>
 #include <random>
 
+#include "agri_machine_stack/dem/energy.hpp"
+
 namespace agri_machine_stack {
 namespace dem {
 namespace {
@@ -70,7 +72,8 @@ double settle(Simulation& sim, double ke, double max_time) {
   const long check = std::max(1L, static_cast<long>(0.005 / sim.dt()));
   while (sim.time() - t0 < max_time) {
     sim.run(check);
-    if (sim.time() - t0 > 0.02 && sim.kineticEnergy() / sim.particles().size() < ke) break;
+    if (sim.time() - t0 > 0.02 && EnergyAccount::kineticOf(sim) / sim.particles().size() < ke)
+      break;
   }
   return sim.time() - t0;
 }
@@ -213,7 +216,7 @@ void clodSizes(const Simulation& sim, const std::vector<int>& species, std::vect
   const auto cl = sim.clusters();
   const Particles& p = sim.particles();
   std::map<uint32_t, std::pair<double, double>> acc;  // volume, mass
-  const auto& lost = sim.lost();
+  const auto& lost = sim.lostParticles().flags();
   for (size_t i = 0; i < p.size(); ++i) {
     if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
     if (i < lost.size() && lost[i]) continue;  // thrown out of the bin

@@ -629,8 +629,8 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
                                                : nlohmann::json(nullptr);
   j["active_region"] = cfg_.window.enabled;
   j["clods"] = r.clod_d.size();
-  j["lost_particles"] = sim_->lostCount();
-  j["lost_mass_kg"] = sim_->lostMass();
+  j["lost_particles"] = sim_->lostParticles().count();
+  j["lost_mass_kg"] = sim_->lostParticles().mass();
   j["soil_breakage_rate_percent"] =
       r.clod_d.empty() ? 0.0 : quality::soilBreakageRate(r.clod_d, r.clod_m);
   j["surface_soil_burial_rate_percent_per_box"] = r.burial;

@@ -137,15 +137,15 @@ TEST(Domain, AParticleThrownOutIsParkedAtRestAndCostsNoMoreRebuilds) {
   const double m = sim->particles().mass[1];
   // 30 m/s up from z = 0.05 m: past z = 0.2 m after about 5 ms.
   sim->run(static_cast<long>(0.01 / sim->dt()));
-  ASSERT_EQ(sim->lostCount(), 1u);
-  EXPECT_DOUBLE_EQ(sim->lostMass(), m);
+  ASSERT_EQ(sim->lostParticles().count(), 1u);
+  EXPECT_DOUBLE_EQ(sim->lostParticles().mass(), m);
   const Particles& p = sim->particles();
   size_t k = p.id[0] == 1 ? 0 : 1;
   EXPECT_EQ(p.x[k], -1000.0 - 0.25 * 1);  // its spot by id (1): x = -1000 - 0.25 (id % 1000)
   EXPECT_EQ(p.y[k], -1000.0);
   EXPECT_EQ(p.z[k], 1.0);
   EXPECT_EQ(p.velocity(k).norm(), 0.0);
-  EXPECT_EQ(sim->lost()[k], 1);
+  EXPECT_EQ(sim->lostParticles().flags()[k], 1);
   const long builds = sim->neighbors().builds();
   sim->run(2000);
   EXPECT_EQ(sim->neighbors().builds(), builds);  // parked: nothing moves any more
@@ -162,10 +162,11 @@ TEST(Domain, AClumpLeavesAsOneAndABadDomainIsRefused) {
                  Vec3(0.32, 1, 10.0));  // the clump's front crosses x = 0.32 m at once
   sim->initialise();
   sim->run(200);
-  EXPECT_EQ(sim->lostCount(), 2u);  // both members; the thrown sphere is still inside (z < 10 m)
-  EXPECT_NEAR(sim->lostMass(), sim->clumps()[c].mass, 1e-15);
+  EXPECT_EQ(sim->lostParticles().count(),
+            2u);  // both members; the thrown sphere is still inside (z < 10 m)
+  EXPECT_NEAR(sim->lostParticles().mass(), sim->clumps()[c].mass, 1e-15);
   for (uint32_t i : sim->clumps()[c].members) {
-    EXPECT_EQ(sim->lost()[i], 1);
+    EXPECT_EQ(sim->lostParticles().flags()[i], 1);
     EXPECT_LT(sim->particles().x[i], -999.0);
   }
   EXPECT_THROW(sim->setDomain(Vec3(0, 0, 0), Vec3(1, 0, 1)), DemError);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "agri_machine_stack/dem/energy.hpp"
 #include "agri_machine_stack/dem/simulation.hpp"
 
 using namespace agri_machine_stack::dem;
@@ -153,11 +154,11 @@ TEST(DemContacts, EnergyIsConservedWithoutDissipation) {
   }
   sim.addWall({Vec3::Zero(), Vec3::UnitZ(), 1, Vec3::Zero()});
   sim.initialise();
-  const double e0 = sim.totalEnergy();
+  const double e0 = EnergyAccount::of(sim).total();
   long contacts = 0;
   for (int k = 0; k < static_cast<int>(0.3 / sim.dt()); ++k) contacts += sim.step().contacts;
   EXPECT_GT(contacts, 1000);  // it really bounced (wall and pair contacts, counted per step)
-  EXPECT_NEAR(sim.totalEnergy(), e0, 0.001 * e0);
+  EXPECT_NEAR(EnergyAccount::of(sim).total(), e0, 0.001 * e0);
 }
 
 TEST(DemContacts, BlowUpStopsWithAClearMessage) {

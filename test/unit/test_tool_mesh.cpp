@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "agri_machine_stack/dem/energy.hpp"
 #include "agri_machine_stack/dem/simulation.hpp"
 #include "test_dir.hpp"
 
@@ -111,7 +112,7 @@ TEST(ToolMesh, MovingPlateTakesForceTorqueAndPower) {
   // The plate hit the particle: it moves, the work done is positive and about its kinetic
   // energy plus what damping took (restitution 0.3 keeps the loss below the gain).
   EXPECT_GT(sim.particles().velocity(0).norm(), 0.5);
-  const double ke = sim.kineticEnergy();
+  const double ke = EnergyAccount::kineticOf(sim);
   EXPECT_GT(energy_in, ke * 0.999);
   EXPECT_LT(energy_in, 20 * ke);
 }

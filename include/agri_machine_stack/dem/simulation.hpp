@@ -11,6 +11,7 @@
 
 #include "agri_machine_stack/dem/clump.hpp"
 #include "agri_machine_stack/dem/contact_models.hpp"
+#include "agri_machine_stack/dem/lost_particles.hpp"
 #include "agri_machine_stack/dem/neighbor_list.hpp"
 #include "agri_machine_stack/dem/parallel_bond.hpp"
 #include "agri_machine_stack/dem/particles.hpp"
@@ -62,6 +63,13 @@ struct StepStats {
   bool rebuilt = false;
 };
 
+/// A clump's motion, as a checkpoint keeps it.
+struct ClumpMotion {
+  Vec3 x = Vec3::Zero(), v = Vec3::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  Vec3 angular_momentum = Vec3::Zero(), force = Vec3::Zero(), torque = Vec3::Zero();
+};
+
 class Simulation {
  public:
   /// The material table is finalised here. Throws DemError for bad options.
@@ -85,7 +93,6 @@ class Simulation {
                   double density, int species, const Vec3& v = Vec3::Zero(),
                   const Vec3& omega = Vec3::Zero());
   const std::vector<Clump>& clumps() const { return clumps_; }
-  std::vector<Clump>& clumps() { return clumps_; }
 
   /// Adds a free sphere while the run goes on (a seed dropped into the bin): the next step
   /// rebuilds the neighbour list with it. Returns its index; its id is the count of particles
@@ -101,16 +108,11 @@ class Simulation {
   /// rayleigh_fraction (options) x the Rayleigh time of a sphere of `species` and `radius`.
   double rayleighStep(int species, double radius) const;
 
-  /// The region particles may be in (LIGGGHTS' non-periodic "f" boundary): a particle (or a
-  /// whole clump) that leaves the box [lo, hi] is lost, checked every step. A lost particle
-  /// is parked at rest far outside (x, y below -1000 m, by its id, so the spots never
-  /// overlap) and frozen for good: it no longer costs neighbour rebuilds by flying on, and no
-  /// measurement over the bin sees it. Throws DemError when lo is not below hi.
-  void setDomain(const Vec3& lo, const Vec3& hi);
-  size_t lostCount() const { return lost_count_; }
-  double lostMass() const { return lost_mass_; }  ///< kg
-  /// Per particle: 1 once lost (empty before any is).
-  const std::vector<uint8_t>& lost() const { return lost_; }
+  /// The region particles may be in: a particle or a whole clump that leaves it is lost,
+  /// checked every step (lost_particles.hpp). Throws DemError when lo is not below hi.
+  void setDomain(const Vec3& lo, const Vec3& hi) { lost_.setDomain(lo, hi); }
+  /// The particles lost so far: count, mass and per-particle flags.
+  const LostParticles& lostParticles() const { return lost_; }
 
   /// Adds a kinematic tool; move it with ToolMesh::setMotion before each step.
   size_t addTool(std::shared_ptr<ToolMesh> tool);
@@ -128,7 +130,6 @@ class Simulation {
   /// when there are none. The step must be well below it (the bonds' own stability limit).
   double shortestBondPeriod() const;
   const std::vector<Bond>& bonds() const { return bonds_; }
-  std::vector<Bond>& bonds() { return bonds_; }
   size_t brokenBonds() const;
   /// Cluster id of every particle from the intact bonds (union-find); unbonded particles are
   /// clusters of one.
@@ -146,20 +147,28 @@ class Simulation {
   double dt() const { return dt_; }
   const MaterialTable& materials() const { return mat_; }
   const NeighborList& neighbors() const { return *nl_; }
-  /// Kinetic (translational + rotational), gravitational (relative to z = 0) and elastic
-  /// contact energy.
-  double totalEnergy() const;
-  double kineticEnergy() const;
 
   /// Contact history (tangential displacement) keyed by pair, as checkpoints store it; walls
   /// use key (i, 2^31 + w), tools (i, 3 * 2^30 + t). Built from the flat arrays on demand.
   using History = std::unordered_map<uint64_t, Vec3>;
   History history() const;
-  /// Continues from a saved state (forces included, so the next half kick is the one the
-  /// interrupted run would have made); builds the neighbour list from the positions.
-  /// `frozen`: the saved run's frozen flags (moving active region), empty for none.
-  void restore(Particles p, History h, double t, long step, double dt,
-               std::vector<uint8_t> frozen = {});
+  /// A saved state to continue from (a checkpoint's, or a bed poured in another simulation).
+  struct SavedState {
+    Particles particles;  ///< with forces, so the next half kick is the interrupted run's
+    History history;
+    double time = 0.0, dt = 0.0;
+    long step = 0;
+    std::vector<uint8_t> frozen;  ///< the moving active region's flags; empty for none
+    /// Per bond of this simulation, in the saved run's particle order: its ends and state
+    /// (both empty: the bonds keep theirs).
+    std::vector<std::pair<uint32_t, uint32_t>> bond_ends;
+    std::vector<BondState> bond_states;
+    std::vector<ClumpMotion> clumps;  ///< per clump; empty: the clumps keep theirs
+  };
+  /// Continues from a saved state; builds the neighbour list from the positions. The saved
+  /// run may have sorted its particles: clumps and bonds follow by id. Throws DemError when
+  /// the state does not fit this simulation (counts, ids, bond ends, history pairs).
+  void restore(SavedState s);
   /// Per particle: 1 while the moving active region freezes it (empty when never used).
   const std::vector<uint8_t>& frozen() const { return frozen_; }
   size_t activeCount() const;
@@ -241,11 +250,7 @@ class Simulation {
   std::vector<double>
       moves_;  ///< per particle: 1 when integrated itself (free, not frozen), else 0
   bool rebuild_pending_ = false;
-  bool domain_ = false;
-  Vec3 domain_lo_ = Vec3::Zero(), domain_hi_ = Vec3::Zero();
-  std::vector<uint8_t> lost_;
-  size_t lost_count_ = 0;
-  double lost_mass_ = 0.0;   ///< a particle was added since the last neighbour build
+  LostParticles lost_;
   bool moves_dirty_ = true;  ///< clumps, frozen flags or the order changed
   void refreshMoves();
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
