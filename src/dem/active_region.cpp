@@ -49,7 +49,7 @@ bool Simulation::updateActiveRegion() {
     frozen_[i] = (inside || v2 > rest2) && !(i < lost.size() && lost[i]) ? 0 : 1;
   }
   // A body moves as one: any active member wakes the whole clump.
-  for (const auto& c : clumps_) {
+  for (const auto& c : topo_.clumps_) {
     bool any = false;
     for (uint32_t m : c.members) any |= frozen_[m] == 0;
     for (uint32_t m : c.members) frozen_[m] = any ? 0 : 1;
@@ -60,7 +60,7 @@ bool Simulation::updateActiveRegion() {
 }
 
 bool Simulation::retireLeavers() {
-  if (!lost_.retire(p_, clumps_, clump_of_, frozen_)) return false;
+  if (!lost_.retire(p_, topo_.clumps_, topo_.clump_of_, frozen_)) return false;
   moves_dirty_ = true;
   rebuild_pending_ = true;
   return true;

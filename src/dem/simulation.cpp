@@ -47,12 +47,9 @@ size_t Simulation::addClump(const std::vector<Vec3>& centres, const std::vector<
     c.members.push_back(static_cast<uint32_t>(i));
     c.body_offsets.push_back(axes.transpose() * (centres[k] - mp.centre));
   }
-  clump_of_.resize(p_.size(), -1);
-  for (uint32_t i : c.members) clump_of_[i] = static_cast<int32_t>(clumps_.size());
   c.placeMembers(p_);
-  clumps_.push_back(c);
   moves_dirty_ = true;
-  return clumps_.size() - 1;
+  return topo_.addClump(std::move(c), p_.size());
 }
 
 size_t Simulation::addTool(std::shared_ptr<ToolMesh> tool) {
@@ -107,10 +104,7 @@ void Simulation::toolForces(StepStats& s) {
 }
 
 void Simulation::addBond(uint32_t i, uint32_t j, const BondParameters& bp) {
-  if (i >= p_.size() || j >= p_.size() || i == j)
-    throw DemError("a bond needs two distinct existing particles");
-  bonds_.push_back(Bond{std::min(i, j), std::max(i, j),
-                        ParallelBond(bp, p_.radius[i], p_.radius[j]), BondState{}});
+  topo_.addBond(i, j, bp, p_);
 }
 
 size_t Simulation::bondTouching(int species, const BondParameters& bp, double gap) {
@@ -154,38 +148,6 @@ size_t Simulation::bondTouching() {
   return n;
 }
 
-double Simulation::shortestBondPeriod() const {
-  double t = std::numeric_limits<double>::infinity();
-  for (const auto& b : bonds_) {
-    const double m = std::min(p_.mass[b.i], p_.mass[b.j]);
-    const double k = b.model.normalStiffness() * b.model.area();
-    t = std::min(t, 2.0 * M_PI * std::sqrt(m / k));
-  }
-  return t;
-}
-
-size_t Simulation::brokenBonds() const {
-  size_t n = 0;
-  for (const auto& b : bonds_) n += b.state.broken ? 1 : 0;
-  return n;
-}
-
-std::vector<uint32_t> Simulation::clusters() const {
-  std::vector<uint32_t> parent(p_.size());
-  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<uint32_t>(i);
-  auto find = [&](uint32_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  for (const auto& b : bonds_) {
-    if (b.state.broken) continue;
-    const uint32_t a = find(b.i), c = find(b.j);
-    if (a != c) parent[std::max(a, c)] = std::min(a, c);
-  }
-  for (size_t i = 0; i < parent.size(); ++i) parent[i] = find(static_cast<uint32_t>(i));
-  return parent;
-}
-
 void Simulation::bondForce(Bond& b) {
   if (b.state.broken) return;
   const uint32_t i = b.i, j = b.j;
@@ -212,10 +174,10 @@ void Simulation::refreshMoves() {
   const size_t n = p_.size();
   if (!moves_dirty_ && moves_.size() == n) return;
   moves_dirty_ = false;
-  clump_of_.resize(n, -1);
+  topo_.clump_of_.resize(n, -1);
   frozen_.resize(n, 0);
   moves_.resize(n);
-  for (size_t i = 0; i < n; ++i) moves_[i] = clump_of_[i] < 0 && !frozen_[i] ? 1.0 : 0.0;
+  for (size_t i = 0; i < n; ++i) moves_[i] = topo_.clump_of_[i] < 0 && !frozen_[i] ? 1.0 : 0.0;
 }
 
 void Simulation::makeNeighborList() {
@@ -279,9 +241,9 @@ void Simulation::sizeHistory() {
 double Simulation::kickDrift() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
-  clump_of_.resize(n, -1);
+  topo_.clump_of_.resize(n, -1);
   frozen_.resize(n, 0);
-  for (auto& c : clumps_) {
+  for (auto& c : topo_.clumps_) {
     if (!c.members.empty() && frozen_[c.members[0]]) continue;
     c.halfKick(dt_);
     c.drift(dt_);
@@ -314,7 +276,7 @@ double Simulation::kickDrift() {
 long Simulation::finalKick() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
-  for (auto& c : clumps_) {
+  for (auto& c : topo_.clumps_) {
     if (c.members.empty() || !frozen_[c.members[0]]) c.halfKick(dt_);
   }
   const double vmax2 = opt_.max_speed * opt_.max_speed;
@@ -347,8 +309,8 @@ bool Simulation::pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj) {
     pp = &mat_.pair(p_.species[i], p_.species[j]);
     double reach = ri + rj;
     if (pp->surface_energy > 0.0) reach -= JkrNormal::cutoffOverlap(*pp, ri * rj / (ri + rj));
-    apart =
-        d2 >= reach * reach || (clump_of_[i] >= 0 && clump_of_[i] == clump_of_[j]);  // or one body
+    apart = d2 >= reach * reach ||
+            (topo_.clump_of_[i] >= 0 && topo_.clump_of_[i] == topo_.clump_of_[j]);  // or one body
   }
   if (apart) {
     if (held) {
@@ -560,7 +522,7 @@ long Simulation::forcesOfRange(int t, bool walls) {
 
 void Simulation::computeForces(StepStats& s) {
   const size_t n = p_.size();
-  clump_of_.resize(n, -1);
+  topo_.clump_of_.resize(n, -1);
   sizeHistory();
   preparePartition();
   // Every particle sums gravity, then its pair forces in ascending pair order, then bonds,
@@ -582,14 +544,14 @@ void Simulation::computeForces(StepStats& s) {
       for (int q = 0; q < 9; ++q) o[q] = 0.0;
     }
   }
-  const bool walls_with_pairs = bonds_.empty();  // bonds come between pairs and walls
+  const bool walls_with_pairs = topo_.bonds_.empty();  // bonds come between pairs and walls
   const int T = part_.threads;
 #pragma omp parallel num_threads(T) reduction(+ : contacts)
   {
     const int nth = omp_get_num_threads(), me = omp_get_thread_num();
     for (int t = me; t < T; t += nth) contacts += forcesOfRange(t, walls_with_pairs);
   }
-  for (auto& b : bonds_) bondForce(b);
+  for (auto& b : topo_.bonds_) bondForce(b);
   if (!walls_with_pairs) {
 #pragma omp parallel num_threads(T) reduction(+ : contacts)
     {
@@ -600,7 +562,7 @@ void Simulation::computeForces(StepStats& s) {
   s.contacts += contacts;
   toolForces(s);
   // Clumps gather their members' forces and torques (members carry no own gravity).
-  for (auto& c : clumps_) {
+  for (auto& c : topo_.clumps_) {
     c.force = c.mass * opt_.gravity;
     c.torque.setZero();
     for (uint32_t i : c.members) {

@@ -12,15 +12,15 @@ namespace dem {
 void Simulation::restore(SavedState s) {
   Particles& p = s.particles;
   if (p.size() == 0) throw DemError("restore: no particles");
-  if (!s.clumps.empty() && s.clumps.size() != clumps_.size())
+  if (!s.clumps.empty() && s.clumps.size() != topo_.clumps_.size())
     throw DemError("restore: " + std::to_string(s.clumps.size()) + " clumps saved, the run has " +
-                   std::to_string(clumps_.size()));
+                   std::to_string(topo_.clumps_.size()));
   if (s.bond_ends.size() != s.bond_states.size() ||
-      (!s.bond_ends.empty() && s.bond_ends.size() != bonds_.size()))
+      (!s.bond_ends.empty() && s.bond_ends.size() != topo_.bonds_.size()))
     throw DemError("restore: " + std::to_string(s.bond_ends.size()) + " bonds saved, the run has " +
-                   std::to_string(bonds_.size()));
+                   std::to_string(topo_.bonds_.size()));
   for (size_t k = 0; k < s.clumps.size(); ++k) {
-    Clump& c = clumps_[k];
+    Clump& c = topo_.clumps_[k];
     const ClumpMotion& m = s.clumps[k];
     c.x = m.x;
     c.v = m.v;
@@ -68,7 +68,7 @@ void Simulation::restore(SavedState s) {
   applyHistory(s.history);
   // The bonds now stand in the saved run's order: their ends must be the saved ones.
   for (size_t k = 0; k < s.bond_ends.size(); ++k) {
-    Bond& b = bonds_[k];
+    Bond& b = topo_.bonds_[k];
     if (b.i != s.bond_ends[k].first || b.j != s.bond_ends[k].second)
       throw DemError("restore: the saved bonds differ from the run's (bond " + std::to_string(k) +
                      ")");
@@ -99,17 +99,7 @@ void Simulation::applyHistory(const History& h) {
 
 void Simulation::remapTopology(const std::vector<uint32_t>& to_new) {
   moves_dirty_ = true;
-  std::vector<int32_t> clump_of(to_new.size(), -1);
-  for (size_t k = 0; k < to_new.size() && k < clump_of_.size(); ++k)
-    clump_of[to_new[k]] = clump_of_[k];
-  clump_of_.swap(clump_of);
-  for (auto& c : clumps_) {
-    for (auto& m : c.members) m = to_new[m];
-  }
-  for (auto& b : bonds_) {  // i and j keep their sides: the bond state is signed from i
-    b.i = to_new[b.i];
-    b.j = to_new[b.j];
-  }
+  topo_.remap(to_new);
 }
 
 void Simulation::reorderByCell() {
@@ -181,7 +171,7 @@ size_t Simulation::addParticle(const Vec3& p, double r, double density, int spec
         std::to_string(r) + ", density " + std::to_string(density) + ")");
   }
   const size_t i = p_.add(p, r, density, species, v);
-  clump_of_.resize(p_.size(), -1);
+  topo_.clump_of_.resize(p_.size(), -1);
   sizeHistory();
   moves_dirty_ = true;
   rebuild_pending_ = true;

@@ -213,7 +213,7 @@ std::pair<size_t, double> strawInBox(const Simulation& sim, const Box& box) {
 
 void clodSizes(const Simulation& sim, const std::vector<int>& species, std::vector<double>& d,
                std::vector<double>& m) {
-  const auto cl = sim.clusters();
+  const auto cl = sim.topology().clusters(sim.particles().size());
   const Particles& p = sim.particles();
   std::map<uint32_t, std::pair<double, double>> acc;  // volume, mass
   const auto& lost = sim.lostParticles().flags();

@@ -573,7 +573,7 @@ SoilBinResults SoilBinRun::measure() const {
   }
   clodSizes(*sim_, {tilled_, pan_}, r.clod_d, r.clod_m);
   // Breakage in the worked volume: each soil particle there counts with its clod's size.
-  const auto cl = sim_->clusters();
+  const auto cl = sim_->topology().clusters(sim_->particles().size());
   std::map<uint32_t, double> volume;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.species[i] == tilled_ || p.species[i] == pan_)
@@ -623,7 +623,7 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
       r.straw_burial_percent ? nlohmann::json(*r.straw_burial_percent) : nlohmann::json(nullptr);
   j["surface_straw_before_kg"] = surface_straw_before_;
   j["bonds"] = n_bonds_;
-  j["bonds_broken"] = sim_->brokenBonds();
+  j["bonds_broken"] = sim_->topology().brokenBonds();
   j["worked_soil_breakage_rate_percent"] = r.worked_breakage_percent
                                                ? nlohmann::json(*r.worked_breakage_percent)
                                                : nlohmann::json(nullptr);

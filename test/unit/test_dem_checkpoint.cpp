@@ -257,17 +257,17 @@ TEST(DemCheckpoint, BondsSurviveARestartBitForBit) {
   a->run(60);  // the ball strikes at about step 100 (12 mm at 8 m/s, dt 15.5 us)
   const std::string path = agri_test::tempDir() + "/bonded.ckpt";
   saveCheckpoint(*a, path);
-  const size_t broken_at_save = a->brokenBonds();
+  const size_t broken_at_save = a->topology().brokenBonds();
   a->run(1200);
   auto b = bondedSlab();
   loadCheckpoint(*b, path);
-  EXPECT_EQ(b->brokenBonds(), broken_at_save);
+  EXPECT_EQ(b->topology().brokenBonds(), broken_at_save);
   b->run(1200);
   ASSERT_EQ(a->bonds().size(), b->bonds().size());
-  EXPECT_GT(a->brokenBonds(), broken_at_save)
-      << "the test needs bonds that break after the restart: " << a->brokenBonds() << " of "
-      << a->bonds().size();
-  EXPECT_LT(a->brokenBonds(), a->bonds().size());
+  EXPECT_GT(a->topology().brokenBonds(), broken_at_save)
+      << "the test needs bonds that break after the restart: " << a->topology().brokenBonds()
+      << " of " << a->bonds().size();
+  EXPECT_LT(a->topology().brokenBonds(), a->bonds().size());
   for (size_t k = 0; k < a->bonds().size(); ++k) {
     const BondState &x = a->bonds()[k].state, &y = b->bonds()[k].state;
     EXPECT_EQ(x.broken, y.broken) << k;
@@ -280,7 +280,7 @@ TEST(DemCheckpoint, BondsSurviveARestartBitForBit) {
   for (size_t i = 0; i < a->particles().size(); ++i)
     EXPECT_EQ(a->particles().z[i], b->particles().z[i]) << i;
   // Broken bonds stay broken: what stays bonded moves as clods (clusters of more than one).
-  const auto cl = a->clusters();
+  const auto cl = a->topology().clusters(a->particles().size());
   std::map<uint32_t, int> size;
   for (size_t i = 0; i + 1 < cl.size(); ++i) ++size[cl[i]];
   int clods = 0;

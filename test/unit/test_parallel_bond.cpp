@@ -89,16 +89,16 @@ TEST(ParallelBond, BondedClodsInASimulationAndTheirClusters) {
   EXPECT_EQ(sim.bondTouching(s, params(), 1e-6), 4u);
   sim.initialise();
   sim.run(2000);
-  EXPECT_EQ(sim.brokenBonds(), 0u);  // rigid translation loads no bond
-  const auto cl = sim.clusters();
+  EXPECT_EQ(sim.topology().brokenBonds(), 0u);  // rigid translation loads no bond
+  const auto cl = sim.topology().clusters(sim.particles().size());
   EXPECT_EQ(cl[0], cl[2]);
   EXPECT_EQ(cl[3], cl[5]);
   EXPECT_NE(cl[0], cl[3]);
   // Pull the end particle of clod 1 away fast: its bond breaks in tension, the clod splits.
   sim.particles().setVelocity(5, Vec3(3.0, 0, 0));
   sim.run(4000);
-  EXPECT_GE(sim.brokenBonds(), 1u);
-  const auto after = sim.clusters();
+  EXPECT_GE(sim.topology().brokenBonds(), 1u);
+  const auto after = sim.topology().clusters(sim.particles().size());
   EXPECT_NE(after[5], after[3]);
   EXPECT_EQ(after[0], after[2]);
 }
@@ -153,7 +153,7 @@ TEST(ParallelBond, MaterialTableBondsSpeciesPairsWithTheirOwnParameters) {
   EXPECT_EQ(strengths, params().critical_normal + 9e5);
   // The bond's period 2 pi sqrt(m / (k_n A)): m = 1000 x 4/3 pi (5 mm)^3 = 5.236e-4 kg,
   // A = pi (0.8 x 5 mm)^2 = 5.027e-5 m^2, k_n A = 2e9 x A = 1.005e5 N/m -> 4.535e-4 s.
-  EXPECT_NEAR(sim.shortestBondPeriod(), 4.535e-4, 1e-6);
+  EXPECT_NEAR(sim.topology().shortestBondPeriod(sim.particles()), 4.535e-4, 1e-6);
   m.scaleBondStrengths(2.0);
   EXPECT_EQ(m.bond(a, a)->params.critical_normal, 2 * params().critical_normal);
   EXPECT_EQ(m.bond(a, a)->params.normal_stiffness, params().normal_stiffness);

@@ -221,7 +221,7 @@ TEST(SoilTests, BondsTooStiffForTheTimeStepLowerItOrAreRefusedNamingTheMaterials
   const double step = sim.dt();
   EXPECT_NO_THROW(requireStableBonds(sim, kVrt));
   EXPECT_EQ(sim.dt(), step);
-  EXPECT_NEAR(sim.shortestBondPeriod(), 5.30e-4, 0.02e-4);
+  EXPECT_NEAR(sim.topology().shortestBondPeriod(sim.particles()), 5.30e-4, 0.02e-4);
   BondSpec stiff = *s.materials.bond(s.tilled, s.tilled);
   stiff.params.normal_stiffness = 1e12;
   s.materials.setBond(s.tilled, s.tilled, stiff);

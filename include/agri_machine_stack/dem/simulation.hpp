@@ -17,6 +17,7 @@
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
 #include "agri_machine_stack/dem/tool_mesh.hpp"
+#include "agri_machine_stack/dem/topology.hpp"
 
 namespace agri_machine_stack {
 namespace dem {
@@ -27,13 +28,6 @@ struct PlaneWall {
   Vec3 normal = Vec3::UnitZ();
   int species = 0;
   Vec3 velocity = Vec3::Zero();
-};
-
-/// A bond between two particles (kept apart from the contact history).
-struct Bond {
-  uint32_t i = 0, j = 0;
-  ParallelBond model;
-  BondState state;
 };
 
 /// Moving active region (optional): only particles within `margin` (in x and y) of the tools'
@@ -92,7 +86,7 @@ class Simulation {
   size_t addClump(const std::vector<Vec3>& centres, const std::vector<double>& radii,
                   double density, int species, const Vec3& v = Vec3::Zero(),
                   const Vec3& omega = Vec3::Zero());
-  const std::vector<Clump>& clumps() const { return clumps_; }
+  const std::vector<Clump>& clumps() const { return topo_.clumps(); }
 
   /// Adds a free sphere while the run goes on (a seed dropped into the bin): the next step
   /// rebuilds the neighbour list with it. Returns its index; its id is the count of particles
@@ -125,15 +119,9 @@ class Simulation {
   /// Bonds every touching pair whose species pair the material table bonds
   /// (MaterialTable::setBond), each with its pair's parameters and gap; returns the count.
   size_t bondTouching();
-  /// The shortest period 2 pi sqrt(m / (k A)) of a bond's normal spring over the bonds (the
-  /// lighter particle's mass, k A the bond's normal stiffness times its area); infinity
-  /// when there are none. The step must be well below it (the bonds' own stability limit).
-  double shortestBondPeriod() const;
-  const std::vector<Bond>& bonds() const { return bonds_; }
-  size_t brokenBonds() const;
-  /// Cluster id of every particle from the intact bonds (union-find); unbonded particles are
-  /// clusters of one.
-  std::vector<uint32_t> clusters() const;
+  const std::vector<Bond>& bonds() const { return topo_.bonds(); }
+  /// The clumps and bonds, with each particle's clump: broken bonds, clusters, bond periods.
+  const Topology& topology() const { return topo_; }
 
   /// Call after adding particles: fixes dt and the skin and builds the neighbour list.
   void initialise();
@@ -203,7 +191,7 @@ class Simulation {
   /// when any flag changed.
   bool updateActiveRegion();
   void applyHistory(const History& h);
-  /// Moves clump members, clump_of_ and bond ends to new particle indices.
+  /// Moves the topology to new particle indices (Topology::remap) and marks moves_ stale.
   void remapTopology(const std::vector<uint32_t>& to_new);
   void wallForce(uint32_t i, size_t w, StepStats& s);
   void bondForce(Bond& b);
@@ -217,10 +205,8 @@ class Simulation {
   SimulationOptions opt_;
   Particles p_;
   std::vector<PlaneWall> walls_;
-  std::vector<Bond> bonds_;
-  std::vector<Clump> clumps_;
+  Topology topo_;
   std::vector<std::shared_ptr<ToolMesh>> tools_;
-  std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
   std::unique_ptr<NeighborList> nl_;
   /// Pairs split for threads so that every particle sums its pair forces in ascending pair
   /// order whatever the thread count: thread t owns particles [bound[t], bound[t+1]) and

@@ -1,0 +1,55 @@
+// What ties particles together, kept apart from the engine's stepping: the rigid clumps
+// (straw) and the parallel bonds (cohesive soil), with each particle's clump. Simulation owns
+// one and changes it (adding, stepping, sorting); everyone else reads it. ROS-free.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "agri_machine_stack/dem/clump.hpp"
+#include "agri_machine_stack/dem/parallel_bond.hpp"
+#include "agri_machine_stack/dem/particles.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+/// A bond between two particles (kept apart from the contact history).
+struct Bond {
+  uint32_t i = 0, j = 0;
+  ParallelBond model;
+  BondState state;
+};
+
+class Topology {
+ public:
+  const std::vector<Clump>& clumps() const { return clumps_; }
+  const std::vector<Bond>& bonds() const { return bonds_; }
+  /// The clump of particle i, or -1 for a free sphere.
+  int32_t clumpOf(size_t i) const { return i < clump_of_.size() ? clump_of_[i] : -1; }
+  size_t brokenBonds() const;
+  /// Cluster id of each of the n particles from the intact bonds (union-find); unbonded
+  /// particles are clusters of one.
+  std::vector<uint32_t> clusters(size_t n) const;
+  /// The shortest period 2 pi sqrt(m / (k A)) of a bond's normal spring over the bonds (the
+  /// lighter particle's mass, k A the bond's normal stiffness times its area); infinity
+  /// when there are none.
+  double shortestBondPeriod(const Particles& p) const;
+
+ private:
+  friend class Simulation;
+  /// Bonds i and j of p. Throws DemError unless they are two distinct existing particles.
+  void addBond(uint32_t i, uint32_t j, const BondParameters& bp, const Particles& p);
+  /// Adds a clump whose members are already in the particle arrays (n of them); returns its
+  /// index.
+  size_t addClump(Clump c, size_t n);
+  /// Moves clump members, clump_of and bond ends to new particle indices (i and j keep their
+  /// sides: a bond's state is signed from i).
+  void remap(const std::vector<uint32_t>& to_new);
+
+  std::vector<Clump> clumps_;
+  std::vector<Bond> bonds_;
+  std::vector<int32_t> clump_of_;  ///< per particle: clump index or -1
+};
+
+}  // namespace dem
+}  // namespace agri_machine_stack

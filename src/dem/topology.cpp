@@ -1,0 +1,73 @@
+#include "agri_machine_stack/dem/topology.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "agri_machine_stack/dem/species.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+void Topology::addBond(uint32_t i, uint32_t j, const BondParameters& bp, const Particles& p) {
+  if (i >= p.size() || j >= p.size() || i == j)
+    throw DemError("a bond needs two distinct existing particles");
+  bonds_.push_back(Bond{std::min(i, j), std::max(i, j), ParallelBond(bp, p.radius[i], p.radius[j]),
+                        BondState{}});
+}
+
+size_t Topology::addClump(Clump c, size_t n) {
+  clump_of_.resize(n, -1);
+  for (uint32_t i : c.members) clump_of_[i] = static_cast<int32_t>(clumps_.size());
+  clumps_.push_back(std::move(c));
+  return clumps_.size() - 1;
+}
+
+void Topology::remap(const std::vector<uint32_t>& to_new) {
+  std::vector<int32_t> clump_of(to_new.size(), -1);
+  for (size_t k = 0; k < to_new.size() && k < clump_of_.size(); ++k)
+    clump_of[to_new[k]] = clump_of_[k];
+  clump_of_.swap(clump_of);
+  for (auto& c : clumps_) {
+    for (auto& m : c.members) m = to_new[m];
+  }
+  for (auto& b : bonds_) {
+    b.i = to_new[b.i];
+    b.j = to_new[b.j];
+  }
+}
+
+double Topology::shortestBondPeriod(const Particles& p) const {
+  double t = std::numeric_limits<double>::infinity();
+  for (const auto& b : bonds_) {
+    const double m = std::min(p.mass[b.i], p.mass[b.j]);
+    const double k = b.model.normalStiffness() * b.model.area();
+    t = std::min(t, 2.0 * M_PI * std::sqrt(m / k));
+  }
+  return t;
+}
+
+size_t Topology::brokenBonds() const {
+  size_t n = 0;
+  for (const auto& b : bonds_) n += b.state.broken ? 1 : 0;
+  return n;
+}
+
+std::vector<uint32_t> Topology::clusters(size_t n) const {
+  std::vector<uint32_t> parent(n);
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<uint32_t>(i);
+  auto find = [&](uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& b : bonds_) {
+    if (b.state.broken) continue;
+    const uint32_t a = find(b.i), c = find(b.j);
+    if (a != c) parent[std::max(a, c)] = std::min(a, c);
+  }
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = find(static_cast<uint32_t>(i));
+  return parent;
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
