@@ -57,6 +57,8 @@ function(ams_cli_test name script timeout)
 endfunction()
 # JSON outputs and failure messages.
 ams_cli_test(agri_cli test_agri_cli.py 300)
+# `agri dem run` interrupted (SIGTERM, SIGINT) and resumed: the same files byte for byte.
+ams_cli_test(agri_resume_cli test_agri_resume.py 300)
 # The guidance debugging commands and `agri isobus replay`.
 ams_cli_test(agri_guidance_cli test_agri_guidance.py 120)
 # Bad input that used to hang or run on: refused by name, before any expensive work.
