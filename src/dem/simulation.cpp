@@ -70,7 +70,7 @@ void Simulation::toolForces(StepStats& s) {
     Vec3 lo, hi;
     tool.worldBounds(lo, hi);
     for (size_t i = 0; i < p_.size(); ++i) {
-      if (frozen_[i]) continue;  // the window holds the tools: frozen particles are far
+      if (region_.frozen_[i]) continue;  // the window holds the tools: frozen particles are far
       const double r = p_.radius[i];
       const Vec3 c = p_.position(i);
       if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
@@ -175,9 +175,10 @@ void Simulation::refreshMoves() {
   if (!moves_dirty_ && moves_.size() == n) return;
   moves_dirty_ = false;
   topo_.clump_of_.resize(n, -1);
-  frozen_.resize(n, 0);
+  region_.frozen_.resize(n, 0);
   moves_.resize(n);
-  for (size_t i = 0; i < n; ++i) moves_[i] = topo_.clump_of_[i] < 0 && !frozen_[i] ? 1.0 : 0.0;
+  for (size_t i = 0; i < n; ++i)
+    moves_[i] = topo_.clump_of_[i] < 0 && !region_.frozen_[i] ? 1.0 : 0.0;
 }
 
 void Simulation::makeNeighborList() {
@@ -235,16 +236,16 @@ void Simulation::sizeHistory() {
   wall_shear_.resize(p_.size() * walls_.size(), Vec3::Zero());
   wall_held_.resize(p_.size() * walls_.size(), 1);
   tool_shear_.resize(p_.size() * tools_.size(), Vec3::Zero());
-  frozen_.resize(p_.size(), 0);
+  region_.frozen_.resize(p_.size(), 0);
 }
 
 double Simulation::kickDrift() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
   topo_.clump_of_.resize(n, -1);
-  frozen_.resize(n, 0);
+  region_.frozen_.resize(n, 0);
   for (auto& c : topo_.clumps_) {
-    if (!c.members.empty() && frozen_[c.members[0]]) continue;
+    if (!c.members.empty() && region_.frozen_[c.members[0]]) continue;
     c.halfKick(dt_);
     c.drift(dt_);
     c.placeMembers(p_);
@@ -277,7 +278,7 @@ long Simulation::finalKick() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
   for (auto& c : topo_.clumps_) {
-    if (c.members.empty() || !frozen_[c.members[0]]) c.halfKick(dt_);
+    if (c.members.empty() || !region_.frozen_[c.members[0]]) c.halfKick(dt_);
   }
   const double vmax2 = opt_.max_speed * opt_.max_speed;
   long bad = static_cast<long>(n);
@@ -288,7 +289,7 @@ long Simulation::finalKick() {
     const size_t i = static_cast<size_t>(ii);
     const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i];
     p_.kick(i, a, b);
-    if (frozen_[i]) continue;
+    if (region_.frozen_[i]) continue;
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
     if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2)
       bad = std::min(bad, ii);
@@ -440,7 +441,7 @@ void Simulation::prepareWallCandidates() {
     for (size_t w = 0; w < nw; ++w) {
       const PlaneWall& wall = walls_[w];
       const double dist = (p_.position(i) - wall.point).dot(wall.normal);
-      if (dist < p_.radius[i] + reach && !frozen_[i]) {
+      if (dist < p_.radius[i] + reach && !region_.frozen_[i]) {
         fp.walls.emplace_back(i, static_cast<uint32_t>(w));
       } else if (wall_held_[i * nw + w]) {
         wall_shear_[i * nw + w].setZero();  // out of reach: its contact has ended

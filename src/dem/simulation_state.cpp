@@ -56,7 +56,7 @@ void Simulation::restore(SavedState s) {
   dt_ = s.dt;
   makeNeighborList();
   if (s.frozen.size() == p_.size()) {
-    frozen_ = std::move(s.frozen);
+    region_.frozen_ = std::move(s.frozen);
   } else {
     updateActiveRegion();
   }
@@ -128,7 +128,7 @@ void Simulation::reorderByCell() {
   rows(wall_shear_, walls_.size());
   rows(wall_held_, walls_.size());
   rows(tool_shear_, tools_.size());
-  rows(frozen_, 1);
+  rows(region_.frozen_, 1);
   lost_.reorder(order);
   p_.permute(order);
   remapTopology(to_new);
@@ -191,6 +191,35 @@ void Simulation::setMaxSpeed(double v) {
 
 double Simulation::rayleighStep(int species, double radius) const {
   return opt_.rayleigh_fraction * rayleighTime(mat_.species(species), radius);
+}
+
+// The active region and the lost particles, as the step uses them.
+void Simulation::buildNeighbors() {
+  const bool any_lost = lost_.any(p_.size());
+  nl_->build(p_, opt_.active_region.enabled || any_lost ? &region_.frozen_ : nullptr,
+             any_lost ? &lost_.flags() : nullptr);
+  rebuild_pending_ = false;
+}
+
+size_t Simulation::activeCount() const { return region_.activeCount(p_.size()); }
+
+void Simulation::setActiveRegion(const ActiveRegionOptions& a) {
+  opt_.active_region = a;
+  updateActiveRegion();
+  if (nl_) buildNeighbors();
+}
+
+bool Simulation::updateActiveRegion() {
+  const bool changed = region_.update(opt_.active_region, p_, tools_, lost_.flags(), topo_.clumps_);
+  moves_dirty_ = moves_dirty_ || changed;
+  return changed;
+}
+
+bool Simulation::retireLeavers() {
+  if (!lost_.retire(p_, topo_.clumps_, topo_.clump_of_, region_.frozen_)) return false;
+  moves_dirty_ = true;
+  rebuild_pending_ = true;
+  return true;
 }
 
 }  // namespace dem

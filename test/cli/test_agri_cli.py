@@ -306,11 +306,11 @@ class ScenarioReport(Base):
                                        "# and no plates.\nmaterials: m.yaml\n")
         summary = {"scenario": scen, "bin_m": [1.1, 0.5, 0.05], "n_particles": 1000, "n_straw": 10,
                    "simulated_s": 0.5, "wall_s": 12.0, "forward_speed_mps": 2.75, "rotor_rpm": 625.0,
-                   "tool": "plant.urdf rotor_clear_1", "straw_cleaning_rate_percent": 88.0, "mean_power_w": 1531.0}
+                   "tool": "plant.urdf rotor_clear_1", "straw_cleaning_rate_percent": 88.0, "mean_power_w": 1531.0,
+                   # The soil's mean torque and force on the rotor over every step of the pass.
+                   "mean_axis_torque_nm": -15.0, "mean_force_n": [-200.0, 0.0, 0.0]}
         with open(os.path.join(d, "summary.json"), "w") as f:
             json.dump(summary, f)
-        with open(os.path.join(d, "tool.csv"), "w") as f:
-            f.write("t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n0.1,-100,0,0,-10,0\n0.2,-300,0,0,-20,0\n")
         r = self.run_report("plant", d)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(d, "report.json")) as f:

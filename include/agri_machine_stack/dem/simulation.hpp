@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "agri_machine_stack/dem/active_region.hpp"
 #include "agri_machine_stack/dem/clump.hpp"
 #include "agri_machine_stack/dem/contact_models.hpp"
 #include "agri_machine_stack/dem/lost_particles.hpp"
@@ -28,18 +29,6 @@ struct PlaneWall {
   Vec3 normal = Vec3::UnitZ();
   int species = 0;
   Vec3 velocity = Vec3::Zero();
-};
-
-/// Moving active region (optional): only particles within `margin` (in x and y) of the tools'
-/// bounding box, or moving faster than `rest_speed`, are integrated; the rest are frozen in
-/// place (a static boundary for the active ones) until the window reaches them. The set is
-/// updated every `update_every` steps (fixed step numbers, so restarts agree). Contacts
-/// between two frozen particles are not computed, and their tangential history is dropped.
-struct ActiveRegionOptions {
-  bool enabled = false;
-  double margin = 0.1;       ///< m around the tools' bounding box, in x and y
-  double rest_speed = 0.01;  ///< m/s; faster particles stay active outside the window
-  long update_every = 50;    ///< steps
 };
 
 struct SimulationOptions {
@@ -158,7 +147,7 @@ class Simulation {
   /// the state does not fit this simulation (counts, ids, bond ends, history pairs).
   void restore(SavedState s);
   /// Per particle: 1 while the moving active region freezes it (empty when never used).
-  const std::vector<uint8_t>& frozen() const { return frozen_; }
+  const std::vector<uint8_t>& frozen() const { return region_.frozen(); }
   size_t activeCount() const;
   const SimulationOptions& options() const { return opt_; }
   /// Sorts the particles by neighbour cell for memory locality (ids stay; clumps, bonds and
@@ -232,7 +221,7 @@ class Simulation {
   ForcePartition part_;
   std::vector<Vec3> wall_shear_;    ///< [particle * walls + wall]
   std::vector<uint8_t> wall_held_;  ///< 1 while wall_shear_ may be non-zero
-  std::vector<uint8_t> frozen_;     ///< per particle, moving active region
+  ActiveRegion region_;             ///< per particle: frozen by the moving active region
   std::vector<double>
       moves_;  ///< per particle: 1 when integrated itself (free, not frozen), else 0
   bool rebuild_pending_ = false;
