@@ -1,6 +1,6 @@
 """A single-node Slurm cluster in a temporary folder, for tests (Debian 12, Slurm 22.05,
 no systemd): munged, slurmctld and slurmd started in the background on free ports, stopped
-by PID. The configuration follows ../shared/spec/slurm-single-node.md."""
+by PID. The configuration follows the Slurm documentation of slurm.conf (docs/references.md)."""
 import os
 import shutil
 import signal

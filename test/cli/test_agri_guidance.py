@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """End-to-end tests of the guidance debugging commands (`agri guidance decode`, `agri nmea
 parse`, `agri isobus decode`) and `agri isobus replay`, on frames written out by hand from
-the layouts in ../shared/spec/guidance-protocols.md (CRCs and checksums worked out in the
+the layouts of AgOpenGPS' PGN.md, NMEA 0183 and ISO 11783 (docs/references.md) (CRCs and checksums worked out in the
 comments), and of the split that keeps ROS out of `agri` itself."""
 import json
 import math

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest: AgOpenGPS frames over UDP loopback into guidance_agopengps.launch (the PLANT
 planter). Every frame below is written out byte by byte from the layouts in
-../shared/spec/guidance-protocols.md, with its CRC (the sum of SRC, PGN, LEN and the data)
+AgOpenGPS' PGN.md (docs/references.md), with its CRC (the sum of SRC, PGN, LEN and the data)
 worked out beside it. Checked: the hello answer; AOG's speed and steer set point drive the
 tractor, and a steer to AOG's left turns it left (REP-103 yaw rate > 0); cross-track error
 and autosteer state; sections 1-2 on, 3-6 off leave rows 3-6 without seeds; the hydraulic

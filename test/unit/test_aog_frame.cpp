@@ -1,5 +1,5 @@
 // AgOpenGPS frames against byte vectors built by hand from the frame layouts
-// (../shared/spec/guidance-protocols.md, from AgOpenGPS' PGN.md): each CRC below is the
+// (AgOpenGPS' PGN.md, docs/references.md): each CRC below is the
 // sum of SRC, PGN, LEN and the data, worked out in the comment beside it.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // ISOBUS frames as bytes, against vectors built by hand from the layouts of ISO 11783-7 and
-// the task controller's process data (../shared/spec/guidance-protocols.md).
+// the task controller's process data (ISO 11783-7 and -10, docs/references.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
