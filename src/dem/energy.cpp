@@ -8,21 +8,12 @@ namespace agri_machine_stack {
 namespace dem {
 namespace {
 
-/// Per particle: true when it is a clump member (its body counts, not the sphere).
-std::vector<bool> clumpMembers(const Simulation& sim) {
-  std::vector<bool> member(sim.particles().size(), false);
-  for (const Clump& c : sim.clumps()) {
-    for (uint32_t i : c.members) member[i] = true;
-  }
-  return member;
-}
-
-double kineticPart(const Simulation& sim, const std::vector<bool>& member) {
+double kineticPart(const Simulation& sim) {
   const Particles& p = sim.particles();
   double e = 0.0;
   for (const Clump& c : sim.clumps()) e += 0.5 * c.mass * c.v.squaredNorm() + c.rotationalEnergy();
   for (size_t i = 0; i < p.size(); ++i) {
-    if (member[i]) continue;
+    if (sim.topology().clumpOf(i) >= 0) continue;  // its body counts, not the sphere
     e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
     e += 0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
   }
@@ -31,20 +22,17 @@ double kineticPart(const Simulation& sim, const std::vector<bool>& member) {
 
 }  // namespace
 
-double EnergyAccount::kineticOf(const Simulation& sim) {
-  return kineticPart(sim, clumpMembers(sim));
-}
+double EnergyAccount::kineticOf(const Simulation& sim) { return kineticPart(sim); }
 
 EnergyAccount EnergyAccount::of(const Simulation& sim) {
   const Particles& p = sim.particles();
   const MaterialTable& mat = sim.materials();
   const Vec3& g = sim.options().gravity;
-  const std::vector<bool> member = clumpMembers(sim);
   EnergyAccount a;
-  a.kinetic = kineticPart(sim, member);
+  a.kinetic = kineticPart(sim);
   for (const Clump& c : sim.clumps()) a.gravitational -= c.mass * g.dot(c.x);
   for (size_t i = 0; i < p.size(); ++i) {
-    if (!member[i]) a.gravitational -= p.mass[i] * g.dot(p.position(i));
+    if (sim.topology().clumpOf(i) < 0) a.gravitational -= p.mass[i] * g.dot(p.position(i));
   }
   for (const auto& pr : sim.neighbors().pairs()) {
     const uint32_t i = pr.first, j = pr.second;
