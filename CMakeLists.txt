@@ -119,7 +119,7 @@ ams_module(ams_planter
   SYSTEM_INCLUDES ${EIGEN3_INCLUDE_DIR})
 ams_module(ams_dem
   SOURCES src/dem/species.cpp src/dem/particles.cpp src/dem/contact_models.cpp
-          src/dem/neighbor_list.cpp src/dem/simulation.cpp src/dem/simulation_state.cpp
+          src/dem/neighbor_list.cpp src/dem/simulation.cpp src/dem/simulation_forces.cpp src/dem/simulation_state.cpp
           src/dem/checkpoint.cpp src/dem/parallel_bond.cpp src/dem/clump.cpp src/dem/tool_mesh.cpp
           src/dem/urdf_tool.cpp src/dem/active_region.cpp src/dem/materials_yaml.cpp
           src/dem/soil_bin.cpp src/dem/bed_builder.cpp src/dem/bed_cache.cpp src/dem/soil_tests.cpp
@@ -128,6 +128,14 @@ ams_module(ams_dem
           src/dem/seed_placement.cpp src/dem/pass_tracker.cpp src/dem/bond_step.cpp
   LINK ams_machine ams_quality nlohmann_json::nlohmann_json yaml-cpp PkgConfig::BULLET
        OpenMP::OpenMP_CXX)
+# The DEM's hot loops: calls inside the library may be inlined (no interposition of its own
+# functions from outside), and std::sqrt is one instruction (no errno). Neither changes a
+# result: IEEE square roots and the same operations in the same order.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(ams_dem PRIVATE -fno-semantic-interposition -fno-math-errno)
+else()
+  target_compile_options(ams_dem PRIVATE -fno-math-errno)
+endif()
 set(AMS_CORE_LIBRARIES ams_machine ams_blades ams_kinematics ams_io ams_doe ams_quality
     ams_guidance ams_planter ams_dem)
 

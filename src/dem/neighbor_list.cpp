@@ -1,5 +1,7 @@
 #include "agri_machine_stack/dem/neighbor_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -115,55 +117,82 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
     for (size_t i = 0; i < n; ++i) live[cell_of[i]] += (*frozen)[i] ? 0 : 1;
   }
   // Particle by particle, its partners j > i in ascending order: the list comes out sorted.
-  std::vector<uint32_t> mine;
-  for (uint32_t i = 0; i < n; ++i) {
-    mine.clear();
-    const bool i_frozen = masked && (*frozen)[i];
-    if (i_frozen) {  // a frozen particle only pairs with active ones: any in reach?
-      uint32_t near = 0;
-      for (int dx = -1; dx <= 1; ++dx) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dz = -1; dz <= 1; ++dz) {
-            const int jx = cx[i] + dx, jy = cy[i] + dy, jz = cz[i] + dz;
-            if (jx >= 0 && jy >= 0 && jz >= 0 && jx < nx && jy < ny && jz < nz)
-              near += live[index(jx, jy, jz)];
+  // Each thread lists a contiguous range of i; the ranges are joined in order, so the list
+  // is the same on any thread count.
+  const int threads = std::max(1, omp_get_max_threads());
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> part(static_cast<size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const int me = omp_get_thread_num(), nth = omp_get_num_threads();
+    const uint32_t i0 = static_cast<uint32_t>(n * static_cast<size_t>(me) / nth);
+    const uint32_t i1 = static_cast<uint32_t>(n * static_cast<size_t>(me + 1) / nth);
+    std::vector<std::pair<uint32_t, uint32_t>>& out = part[static_cast<size_t>(me)];
+    out.reserve(static_cast<size_t>(8) * (i1 - i0));
+    std::vector<uint32_t> mine;
+    for (uint32_t i = i0; i < i1; ++i) {
+      mine.clear();
+      const bool i_frozen = masked && (*frozen)[i];
+      if (i_frozen) {  // a frozen particle only pairs with active ones: any in reach?
+        uint32_t near = 0;
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            for (int dz = -1; dz <= 1; ++dz) {
+              const int jx = cx[i] + dx, jy = cy[i] + dy, jz = cz[i] + dz;
+              if (jx >= 0 && jy >= 0 && jz >= 0 && jx < nx && jy < ny && jz < nz)
+                near += live[index(jx, jy, jz)];
+            }
           }
         }
+        if (near == 0) continue;
       }
-      if (near == 0) continue;
-    }
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int jx = cx[i] + dx;
-      if (jx < 0 || jx >= nx) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int jy = cy[i] + dy;
-        if (jy < 0 || jy >= ny) continue;
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int jz = cz[i] + dz;
-          if (jz < 0 || jz >= nz) continue;
-          const size_t d = index(jx, jy, jz);
-          for (uint32_t b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
+      const double xi = p.x[i], yi = p.y[i], zi = p.z[i], reach_i = p.radius[i] + skin_ + range_;
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int jx = cx[i] + dx;
+        if (jx < 0 || jx >= nx) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int jy = cy[i] + dy;
+          if (jy < 0 || jy >= ny) continue;
+          // The three cells along z are consecutive: one run of items.
+          const int z0 = std::max(0, cz[i] - 1), z1 = std::min(nz - 1, cz[i] + 1);
+          const uint32_t b0 = cell_start_[index(jx, jy, z0)],
+                         b1 = cell_start_[index(jx, jy, z1) + 1];
+          for (uint32_t b = b0; b < b1; ++b) {
             const uint32_t j = cell_items_[b];
             if (j <= i || (i_frozen && (*frozen)[j])) continue;
-            const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j], ddz = p.z[i] - p.z[j];
-            const double cut = p.radius[i] + p.radius[j] + skin_ + range_;
+            const double ddx = xi - p.x[j], ddy = yi - p.y[j], ddz = zi - p.z[j];
+            const double cut = reach_i + p.radius[j];
             if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) mine.push_back(j);
           }
         }
       }
+      std::sort(mine.begin(), mine.end());
+      for (uint32_t j : mine) out.emplace_back(i, j);
     }
-    std::sort(mine.begin(), mine.end());
-    for (uint32_t j : mine) pairs_.emplace_back(i, j);
   }
-  // Carry the contact history over to the pairs that remain (both lists are sorted).
+  size_t total = 0;
+  for (const auto& v : part) total += v.size();
+  pairs_.reserve(total);
+  for (const auto& v : part) pairs_.insert(pairs_.end(), v.begin(), v.end());
+  // Carry the contact history over to the pairs that remain (both lists are sorted; each
+  // thread merges a range of the new list).
   shear_.assign(pairs_.size(), Vec3::Zero());
   held_.assign(pairs_.size(), 0);
-  size_t a = 0;
-  for (size_t k = 0; k < pairs_.size(); ++k) {
-    while (a < old_pairs.size() && old_pairs[a] < pairs_[k]) ++a;
-    if (a < old_pairs.size() && old_pairs[a] == pairs_[k] && !old_shear[a].isZero(0.0)) {
-      shear_[k] = old_shear[a];
-      held_[k] = 1;
+  const long np = static_cast<long>(pairs_.size());
+#pragma omp parallel num_threads(threads)
+  {
+    const int me = omp_get_thread_num(), nth = omp_get_num_threads();
+    const size_t k0 = static_cast<size_t>(np * me / nth),
+                 k1 = static_cast<size_t>(np * (me + 1) / nth);
+    if (k0 < k1) {
+      size_t a = static_cast<size_t>(
+          std::lower_bound(old_pairs.begin(), old_pairs.end(), pairs_[k0]) - old_pairs.begin());
+      for (size_t k = k0; k < k1; ++k) {
+        while (a < old_pairs.size() && old_pairs[a] < pairs_[k]) ++a;
+        if (a < old_pairs.size() && old_pairs[a] == pairs_[k] && !old_shear[a].isZero(0.0)) {
+          shear_[k] = old_shear[a];
+          held_[k] = 1;
+        }
+      }
     }
   }
 }

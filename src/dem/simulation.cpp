@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -60,49 +61,6 @@ size_t Simulation::addTool(std::shared_ptr<ToolMesh> tool) {
   return tools_.size() - 1;
 }
 
-void Simulation::toolForces(StepStats& s) {
-  for (size_t k = 0; k < tools_.size(); ++k) {
-    ToolMesh& tool = *tools_[k];
-    tool.force.setZero();
-    tool.torque.setZero();
-    for (auto& f : tool.part_force) f.setZero();
-    for (auto& t : tool.part_torque) t.setZero();
-    Vec3 lo, hi;
-    tool.worldBounds(lo, hi);
-    for (size_t i = 0; i < p_.size(); ++i) {
-      if (region_.frozen_[i]) continue;  // the window holds the tools: frozen particles are far
-      const double r = p_.radius[i];
-      const Vec3 c = p_.position(i);
-      if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
-      Vec3 n, point;
-      double overlap = 0.0;
-      int part = 0;
-      Vec3& xi = tool_shear_[i * tools_.size() + k];
-      if (!tool.contact(c, r, n, overlap, point, &part)) {
-        xi.setZero();  // the contact ended: its history goes
-        continue;
-      }
-      ContactInput in;
-      in.normal = n;
-      in.overlap = overlap;
-      in.r_eff = r;
-      in.m_eff = p_.mass[i];
-      const Vec3 w = p_.spin(i);
-      in.v_rel = p_.velocity(i) + w.cross(-r * n) - tool.velocityAt(point);
-      const PairParameters& pp = mat_.pair(p_.species[i], tool.species());
-      const ContactForce f = hertzMindlin(pp, in, dt_, xi);
-      p_.addForce(i, f.force);
-      p_.addTorque(i, (-r * n).cross(f.tangential));
-      p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, w));
-      tool.force -= f.force;
-      tool.torque += (point - tool.axis_point).cross(-f.force);
-      tool.part_force[static_cast<size_t>(part)] -= f.force;
-      tool.part_torque[static_cast<size_t>(part)] += (point - tool.axis_point).cross(-f.force);
-      ++s.contacts;
-    }
-  }
-}
-
 void Simulation::addBond(uint32_t i, uint32_t j, const BondParameters& bp) {
   topo_.addBond(i, j, bp, p_);
 }
@@ -146,28 +104,6 @@ size_t Simulation::bondTouching() {
     }
   }
   return n;
-}
-
-void Simulation::bondForce(Bond& b) {
-  if (b.state.broken) return;
-  const uint32_t i = b.i, j = b.j;
-  const Vec3 d = p_.position(i) - p_.position(j);
-  const double dist = d.norm();
-  if (dist <= 0.0) return;
-  const Vec3 n = d / dist;
-  const double ri = p_.radius[i], rj = p_.radius[j];
-  const Vec3 wi = p_.spin(i), wj = p_.spin(j);
-  BondKinematics k;
-  k.normal = n;
-  k.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * n) - wj.cross(rj * n);
-  k.w_rel = wi - wj;
-  if (!b.model.update(b.state, k, dt_)) return;
-  const Vec3 f = b.state.normal_force * n + b.state.shear_force;
-  const Vec3 m = b.state.twist_moment * n + b.state.bend_moment;
-  p_.addForce(i, f);
-  p_.addForce(j, -f);
-  p_.addTorque(i, (-ri * n).cross(b.state.shear_force) + m);
-  p_.addTorque(j, (rj * n).cross(-b.state.shear_force) - m);
 }
 
 void Simulation::refreshMoves() {
@@ -215,6 +151,7 @@ void Simulation::initialise() {
   tool_shear_.assign(p_.size() * tools_.size(), Vec3::Zero());
   StepStats s;
   computeForces(s);  // forces at t = 0 for the first half kick
+  profile_ = StepProfile();
 }
 
 void Simulation::moveWall(size_t k, const Vec3& point, const Vec3& velocity) {
@@ -239,6 +176,12 @@ void Simulation::sizeHistory() {
   region_.frozen_.resize(p_.size(), 0);
 }
 
+Simulation::Kick Simulation::kickArrays() {
+  return {p_.vx.data(), p_.vy.data(), p_.vz.data(),       p_.wx.data(),         p_.wy.data(),
+          p_.wz.data(), p_.fx.data(), p_.fy.data(),       p_.fz.data(),         p_.tx.data(),
+          p_.ty.data(), p_.tz.data(), p_.inv_mass.data(), p_.inv_inertia.data()};
+}
+
 double Simulation::kickDrift() {
   const double h = 0.5 * dt_;
   const size_t n = p_.size();
@@ -256,21 +199,39 @@ double Simulation::kickDrift() {
   const bool track = x0.size() == n;
   double m2 = track ? 0.0 : 1e300;
   refreshMoves();
-  const double* mv = moves_.data();
-  // Branch-free: clump members and frozen particles have mv = 0 and stay as they are.
+  const double* __restrict mv = moves_.data();
+  const Kick k = kickArrays();
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict z = p_.z.data();
+  const double* __restrict bx = x0.data();
+  const double* __restrict by = y0.data();
+  const double* __restrict bz = z0.data();
+  const double dt = dt_;
+  const double* __restrict radius = p_.radius.data();
+  const double* __restrict mass = p_.mass.data();
+  pair_pos_.resize(n);
+  pair_motion_.resize(n);
+  PairPosition* __restrict pos = pair_pos_.data();
+  PairMotion* __restrict motion = pair_motion_.data();
+  // Branch-free: clump members and frozen particles have mv = 0 and stay as they are. The
+  // pair loop's packed copies are written here, where the values are at hand.
 #pragma omp parallel for schedule(static) reduction(max : m2)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i], d = dt_ * mv[i];
-    p_.kick(i, a, b);
-    p_.x[i] += d * p_.vx[i];
-    p_.y[i] += d * p_.vy[i];
-    p_.z[i] += d * p_.vz[i];
+    const double a = h * k.inv_mass[i] * mv[i], b = h * k.inv_inertia[i] * mv[i], d = dt * mv[i];
+    k.apply(i, a, b);
+    x[i] += d * k.vx[i];
+    y[i] += d * k.vy[i];
+    z[i] += d * k.vz[i];
+    pos[i] = {x[i], y[i], z[i], radius[i]};
+    motion[i] = {k.vx[i], k.vy[i], k.vz[i], k.wx[i], k.wy[i], k.wz[i], mass[i], 0.0};
     if (track) {
-      const double dx = p_.x[i] - x0[i], dy = p_.y[i] - y0[i], dz = p_.z[i] - z0[i];
+      const double dx = x[i] - bx[i], dy = y[i] - by[i], dz = z[i] - bz[i];
       m2 = std::max(m2, dx * dx + dy * dy + dz * dz);
     }
   }
+  pair_data_packed_ = true;
   return m2;
 }
 
@@ -283,242 +244,23 @@ long Simulation::finalKick() {
   const double vmax2 = opt_.max_speed * opt_.max_speed;
   long bad = static_cast<long>(n);
   refreshMoves();
-  const double* mv = moves_.data();
+  const double* __restrict mv = moves_.data();
+  const uint8_t* __restrict frozen = region_.frozen_.data();
+  const Kick k = kickArrays();
+  const double* __restrict x = p_.x.data();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict z = p_.z.data();
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (long ii = 0; ii < static_cast<long>(n); ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    const double a = h * p_.inv_mass[i] * mv[i], b = h * p_.inv_inertia[i] * mv[i];
-    p_.kick(i, a, b);
-    if (region_.frozen_[i]) continue;
-    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
-    if (!std::isfinite(v2) || !std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || v2 > vmax2)
-      bad = std::min(bad, ii);
+    const double a = h * k.inv_mass[i] * mv[i], b = h * k.inv_inertia[i] * mv[i];
+    k.apply(i, a, b);
+    const double v2 = k.vx[i] * k.vx[i] + k.vy[i] * k.vy[i] + k.vz[i] * k.vz[i];
+    // Frozen particles are not checked; a NaN fails every comparison, so !(v2 <= vmax2).
+    const bool ok = frozen[i] || (v2 <= vmax2 && std::isfinite(x[i] + y[i] + z[i]));
+    if (!ok) bad = std::min(bad, ii);
   }
   return bad < static_cast<long>(n) ? bad : -1;
-}
-
-bool Simulation::pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj) {
-  const uint32_t i = nl_->pairs()[k].first, j = nl_->pairs()[k].second;
-  const double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j], dz = p_.z[i] - p_.z[j];
-  const double ri = p_.radius[i], rj = p_.radius[j];
-  const double d2 = dx * dx + dy * dy + dz * dz;
-  uint8_t& held = nl_->held()[k];
-  const double reach_max = ri + rj + nl_->range();        // no pair interacts beyond this
-  bool apart = d2 >= reach_max * reach_max || d2 <= 0.0;  // most listed pairs end here
-  const PairParameters* pp = nullptr;
-  if (!apart) {
-    pp = &mat_.pair(p_.species[i], p_.species[j]);
-    double reach = ri + rj;
-    if (pp->surface_energy > 0.0) reach -= JkrNormal::cutoffOverlap(*pp, ri * rj / (ri + rj));
-    apart = d2 >= reach * reach ||
-            (topo_.clump_of_[i] >= 0 && topo_.clump_of_[i] == topo_.clump_of_[j]);  // or one body
-  }
-  if (apart) {
-    if (held) {
-      nl_->shear(k).setZero();  // apart: the history goes
-      held = 0;
-    }
-    return false;
-  }
-  held = 1;
-  const Vec3 d(dx, dy, dz);
-  const double dist = std::sqrt(d2);
-  ContactInput c;
-  c.normal = d / dist;
-  c.overlap = ri + rj - dist;
-  c.r_eff = ri * rj / (ri + rj);
-  c.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
-  const Vec3 wi = p_.spin(i), wj = p_.spin(j);
-  c.v_rel = p_.velocity(i) - p_.velocity(j) + wi.cross(-ri * c.normal) - wj.cross(rj * c.normal);
-  const ContactForce cf = hertzMindlin(*pp, c, dt_, nl_->shear(k));
-  f = cf.force;
-  ti = (-ri * c.normal).cross(cf.tangential) +
-       ConstantTorqueRolling::torque(*pp, cf.normal_load, ri, wi);
-  tj = (rj * c.normal).cross(-cf.tangential) +
-       ConstantTorqueRolling::torque(*pp, cf.normal_load, rj, wj);
-  return true;
-}
-
-void Simulation::wallForce(uint32_t i, size_t w, StepStats& s) {
-  const PlaneWall& wall = walls_[w];
-  const double r = p_.radius[i];
-  const double dist = (p_.x[i] - wall.point.x()) * wall.normal.x() +
-                      (p_.y[i] - wall.point.y()) * wall.normal.y() +
-                      (p_.z[i] - wall.point.z()) * wall.normal.z();
-  const double overlap = r - dist;
-  const size_t slot = i * walls_.size() + w;
-  Vec3& xi = wall_shear_[slot];
-  if (overlap <= 0.0) {
-    if (wall_held_[slot]) {
-      xi.setZero();
-      wall_held_[slot] = 0;
-    }
-    return;
-  }
-  wall_held_[slot] = 1;
-  ContactInput c;
-  c.normal = wall.normal;
-  c.overlap = overlap;
-  c.r_eff = r;
-  c.m_eff = p_.mass[i];
-  const Vec3 wi = p_.spin(i);
-  c.v_rel = p_.velocity(i) - wall.velocity + wi.cross(-r * c.normal);
-  const PairParameters& pp = mat_.pair(p_.species[i], wall.species);
-  const ContactForce f = hertzMindlin(pp, c, dt_, xi);
-  p_.addForce(i, f.force);
-  p_.addTorque(i, (-r * c.normal).cross(f.tangential));
-  p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, wi));
-  ++s.contacts;
-}
-
-void Simulation::preparePartition() {
-  ForcePartition& fp = part_;
-  const int T = std::max(1, omp_get_max_threads());
-  if (fp.built_for == nl_->builds() && fp.threads == T &&
-      fp.bound.size() == static_cast<size_t>(T) + 1 && fp.bound.back() == p_.size()) {
-    prepareWallCandidates();
-    return;
-  }
-  fp.wall_geometry.clear();  // the candidates follow the new list
-  const size_t n = p_.size();
-  const auto& pairs = nl_->pairs();
-  fp.built_for = nl_->builds();
-  fp.threads = T;
-  fp.bound.assign(T + 1, 0);
-  fp.block.assign(T + 1, 0);
-  // Split the pairs evenly (each thread's i range holds about as many pairs).
-  for (int t = 1; t < T; ++t) {
-    const size_t k = pairs.size() * static_cast<size_t>(t) / T;
-    fp.bound[t] = k < pairs.size() ? pairs[k].first : static_cast<uint32_t>(n);
-    fp.bound[t] = std::max(fp.bound[t], fp.bound[t - 1]);
-  }
-  fp.bound[T] = static_cast<uint32_t>(n);
-  for (int t = 0; t <= T; ++t) fp.block[t] = t == T ? pairs.size() : nl_->firstPairOf(fp.bound[t]);
-  auto owner = [&](uint32_t i) {
-    return static_cast<int>(std::upper_bound(fp.bound.begin(), fp.bound.end(), i) -
-                            fp.bound.begin()) -
-           1;
-  };
-  fp.cross.clear();
-  fp.cross_block.assign(T + 1, 0);
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> lower(T);
-  for (int t = 0; t < T; ++t) {
-    fp.cross_block[t] = fp.cross.size();
-    for (size_t k = fp.block[t]; k < fp.block[t + 1]; ++k) {
-      if (pairs[k].second < fp.bound[t + 1]) continue;
-      lower[owner(pairs[k].second)].emplace_back(pairs[k].second,
-                                                 static_cast<uint32_t>(fp.cross.size()));
-      fp.cross.push_back(static_cast<uint32_t>(k));
-    }
-  }
-  fp.cross_block[T] = fp.cross.size();
-  fp.lower.clear();
-  fp.lower_block.assign(T + 1, 0);
-  for (int t = 0; t < T; ++t) {
-    std::sort(lower[t].begin(), lower[t].end());  // by j, then slot (= ascending pair index)
-    fp.lower_block[t] = fp.lower.size();
-    fp.lower.insert(fp.lower.end(), lower[t].begin(), lower[t].end());
-  }
-  fp.lower_block[T] = fp.lower.size();
-  fp.out.assign(9 * fp.cross.size(), 0.0);
-  prepareWallCandidates();
-}
-
-void Simulation::prepareWallCandidates() {
-  ForcePartition& fp = part_;
-  std::vector<double> geometry;
-  for (const auto& w : walls_) {
-    for (int q = 0; q < 3; ++q) geometry.push_back(w.point[q]);
-    for (int q = 0; q < 3; ++q) geometry.push_back(w.normal[q]);
-  }
-  if (!fp.wall_geometry.empty() && geometry == fp.wall_geometry) return;
-  if (walls_.empty() && fp.wall_block.size() == fp.bound.size()) return;
-  fp.wall_geometry = geometry;
-  fp.walls.clear();
-  const size_t nw = walls_.size();
-  const double reach = nl_->skin();  // > the skin / 2 a particle may move before a rebuild
-  for (uint32_t i = 0; i < p_.size(); ++i) {
-    for (size_t w = 0; w < nw; ++w) {
-      const PlaneWall& wall = walls_[w];
-      const double dist = (p_.position(i) - wall.point).dot(wall.normal);
-      if (dist < p_.radius[i] + reach && !region_.frozen_[i]) {
-        fp.walls.emplace_back(i, static_cast<uint32_t>(w));
-      } else if (wall_held_[i * nw + w]) {
-        wall_shear_[i * nw + w].setZero();  // out of reach: its contact has ended
-        wall_held_[i * nw + w] = 0;
-      }
-    }
-  }
-  fp.wall_block.assign(fp.bound.size(), 0);
-  for (size_t t = 0; t < fp.bound.size(); ++t) {
-    fp.wall_block[t] =
-        static_cast<size_t>(std::lower_bound(fp.walls.begin(), fp.walls.end(),
-                                             std::make_pair(fp.bound[t], uint32_t{0})) -
-                            fp.walls.begin());
-  }
-}
-
-long Simulation::wallsOfRange(int t) {
-  StepStats local;
-  for (size_t a = part_.wall_block[t]; a < part_.wall_block[t + 1]; ++a) {
-    wallForce(part_.walls[a].first, part_.walls[a].second, local);
-  }
-  return local.contacts;
-}
-
-long Simulation::forcesOfRange(int t, bool walls) {
-  const ForcePartition& fp = part_;
-  const auto& pairs = nl_->pairs();
-  const Vec3 g = opt_.gravity;
-  long contacts = 0;
-  for (uint32_t i = fp.bound[t]; i < fp.bound[t + 1]; ++i) {
-    p_.fx[i] = p_.mass[i] * g.x();
-    p_.fy[i] = p_.mass[i] * g.y();
-    p_.fz[i] = p_.mass[i] * g.z();
-    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
-  }
-  for (size_t a = fp.lower_block[t]; a < fp.lower_block[t + 1]; ++a) {
-    const uint32_t j = fp.lower[a].first;
-    const double* o = fp.out.data() + 9 * static_cast<size_t>(fp.lower[a].second);
-    p_.fx[j] += -o[0];
-    p_.fy[j] += -o[1];
-    p_.fz[j] += -o[2];
-    p_.tx[j] += o[6];
-    p_.ty[j] += o[7];
-    p_.tz[j] += o[8];
-  }
-  size_t c = fp.cross_block[t];
-  Vec3 f, ti, tj;
-  for (size_t k = fp.block[t]; k < fp.block[t + 1]; ++k) {
-    const uint32_t i = pairs[k].first, j = pairs[k].second;
-    if (c < fp.cross_block[t + 1] && fp.cross[c] == k) {
-      const double* o = fp.out.data() + 9 * c;
-      p_.fx[i] += o[0];
-      p_.fy[i] += o[1];
-      p_.fz[i] += o[2];
-      p_.tx[i] += o[3];
-      p_.ty[i] += o[4];
-      p_.tz[i] += o[5];
-      ++c;
-      continue;
-    }
-    if (!pairContact(k, f, ti, tj)) continue;
-    ++contacts;
-    p_.fx[i] += f.x();
-    p_.fy[i] += f.y();
-    p_.fz[i] += f.z();
-    p_.tx[i] += ti.x();
-    p_.ty[i] += ti.y();
-    p_.tz[i] += ti.z();
-    p_.fx[j] += -f.x();
-    p_.fy[j] += -f.y();
-    p_.fz[j] += -f.z();
-    p_.tx[j] += tj.x();
-    p_.ty[j] += tj.y();
-    p_.tz[j] += tj.z();
-  }
-  if (walls) contacts += wallsOfRange(t);
-  return contacts;
 }
 
 void Simulation::computeForces(StepStats& s) {
@@ -526,15 +268,23 @@ void Simulation::computeForces(StepStats& s) {
   topo_.clump_of_.resize(n, -1);
   sizeHistory();
   preparePartition();
+  lap(&StepProfile::neighbours);
+  // The drift packed them, unless particles moved or were reordered since (or no drift ran).
+  if (!pair_data_packed_ || pair_pos_.size() != n) packPairData(p_, pair_pos_, pair_motion_);
+  pair_data_packed_ = false;
+  pair_load_.resize(n);
   // Every particle sums gravity, then its pair forces in ascending pair order, then bonds,
   // walls and tools: the same sum whatever the thread count or the last rebuild.
   const long ncross = static_cast<long>(part_.cross.size());
+  const PairKernel kernel = pairKernel();
+  const auto& pairs = nl_->pairs();
   long contacts = 0;
 #pragma omp parallel for schedule(static) reduction(+ : contacts)
   for (long c = 0; c < ncross; ++c) {
     Vec3 f, ti, tj;
     double* o = part_.out.data() + 9 * c;
-    if (pairContact(part_.cross[static_cast<size_t>(c)], f, ti, tj)) {
+    const size_t k = part_.cross[static_cast<size_t>(c)];
+    if (kernel(k, pairs[k].first, pairs[k].second, f, ti, tj)) {
       ++contacts;
       for (int q = 0; q < 3; ++q) {
         o[q] = f[q];
@@ -545,23 +295,26 @@ void Simulation::computeForces(StepStats& s) {
       for (int q = 0; q < 9; ++q) o[q] = 0.0;
     }
   }
-  const bool walls_with_pairs = topo_.bonds_.empty();  // bonds come between pairs and walls
   const int T = part_.threads;
 #pragma omp parallel num_threads(T) reduction(+ : contacts)
   {
     const int nth = omp_get_num_threads(), me = omp_get_thread_num();
-    for (int t = me; t < T; t += nth) contacts += forcesOfRange(t, walls_with_pairs);
+    for (int t = me; t < T; t += nth) contacts += forcesOfRange(t);
   }
-  for (auto& b : topo_.bonds_) bondForce(b);
-  if (!walls_with_pairs) {
+  lap(&StepProfile::pairs);
+  // Bonds, then walls: each particle's sum runs in the same order on any thread count (a
+  // particle's pairs all belong to the range that holds it, or come through the cross slots).
+  bondForces();
+  lap(&StepProfile::bonds);
 #pragma omp parallel num_threads(T) reduction(+ : contacts)
-    {
-      const int nth = omp_get_num_threads(), me = omp_get_thread_num();
-      for (int t = me; t < T; t += nth) contacts += wallsOfRange(t);
-    }
+  {
+    const int nth = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < T; t += nth) contacts += wallsOfRange(t);
   }
   s.contacts += contacts;
+  lap(&StepProfile::walls);
   toolForces(s);
+  lap(&StepProfile::tools);
   // Clumps gather their members' forces and torques (members carry no own gravity).
   for (auto& c : topo_.clumps_) {
     c.force = c.mass * opt_.gravity;
@@ -592,26 +345,41 @@ StepStats Simulation::step() {
   // more than half the skin (every reorder_every steps with the particles sorted by cell
   // first, LIGGGHTS atom_modify sort), forces, second half kick, blow-up check.
   StepStats s;
+  lap(nullptr);
   const double moved2 = kickDrift();
-  retireLeavers();
+  lap(&StepProfile::integration);
+  if (retireLeavers()) pair_data_packed_ = false;
   const ActiveRegionOptions& ar = opt_.active_region;
   if (ar.enabled && ar.update_every > 0 && step_ % ar.update_every == 0 && updateActiveRegion()) {
+    pair_data_packed_ = false;
     buildNeighbors();  // at fixed step numbers (like the sorting below), when the set changed
     s.rebuilt = true;
   }
   if (opt_.reorder_every > 0 && step_ > 0 && step_ % opt_.reorder_every == 0) {
     reorderByCell();  // at fixed step numbers, so a restart reorders where the run did
+    pair_data_packed_ = false;
     s.rebuilt = true;
   } else if (rebuild_pending_ || moved2 > 0.25 * nl_->skin() * nl_->skin()) {
     buildNeighbors();
     s.rebuilt = true;
   }
+  lap(&StepProfile::neighbours);
   computeForces(s);
   const long bad = finalKick();
+  lap(&StepProfile::integration);
+  if (opt_.profile) ++profile_.steps;
   t_ += dt_;
   ++step_;
   if (bad >= 0) reportBlowUp(static_cast<size_t>(bad));
   return s;
+}
+
+void Simulation::lap(double StepProfile::*phase) {
+  if (!opt_.profile) return;
+  const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (phase) profile_.*phase += now - lap_start_;
+  lap_start_ = now;
 }
 
 void Simulation::run(long steps) {

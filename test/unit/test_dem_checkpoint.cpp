@@ -178,6 +178,28 @@ std::vector<Vec3> byId(const Simulation& s) {
 }
 }  // namespace
 
+TEST(DemCheckpoint, BondsWallsAndClumpsDoNotDependOnTheThreadCount) {
+  // The pair loop's thread ranges, the bonds updated in parallel and the walls' own pass: the
+  // same sums in the same order on 1 and 2 threads, bit for bit.
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    auto s = mixed(50);
+    s->initialise();
+    s->run(400);
+    return s;
+  };
+  auto a = run(1), b = run(2);
+  omp_set_num_threads(2);
+  ASSERT_EQ(a->particles().size(), b->particles().size());
+  for (size_t i = 0; i < a->particles().size(); ++i) {
+    EXPECT_EQ(a->particles().id[i], b->particles().id[i]) << i;
+    EXPECT_EQ(a->particles().z[i], b->particles().z[i]) << i;
+    EXPECT_EQ(a->particles().wx[i], b->particles().wx[i]) << i;
+  }
+  for (size_t q = 0; q < a->bonds().size(); ++q)
+    EXPECT_EQ(a->bonds()[q].state.normal_force, b->bonds()[q].state.normal_force) << q;
+}
+
 TEST(DemCheckpoint, SortingByCellKeepsTheRunAndItsTopology) {
   auto plain = mixed(0), sorted = mixed(7);
   plain->initialise();

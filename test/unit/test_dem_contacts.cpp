@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "agri_machine_stack/dem/energy.hpp"
 #include "agri_machine_stack/dem/simulation.hpp"
@@ -190,4 +191,34 @@ TEST(DemContacts, MaterialErrors) {
   // Rayleigh time of VRT soil at 5 mm: pi x 0.005 x sqrt(1280 / 6e7) = 0.015708 x 4.6188e-3
   // = 7.2552e-5 s, over 0.1631 x 0.38 + 0.8766 = 0.938578: 7.7300e-5 s.
   EXPECT_NEAR(rayleighTime({"s", 1280, 6e7, 0.38}, 0.005), 7.7300e-5, 0.0001e-5);
+}
+
+TEST(DemContacts, TheProfileTimesThePhasesOnlyWhenAsked) {
+  auto pile = [](bool profile) {
+    SimulationOptions o;
+    o.profile = profile;
+    auto sim = std::make_unique<Simulation>(soil(0.5, 0.5, 0.0), o);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        sim->particles().add(Vec3(0.0101 * i, 0.0101 * j, 0.006), 0.005, 1280.0, 0);
+    sim->addWall({Vec3::Zero(), Vec3::UnitZ(), 1, Vec3::Zero()});
+    sim->initialise();
+    sim->run(50);
+    return sim;
+  };
+  const auto off = pile(false), on = pile(true);
+  EXPECT_EQ(off->profile().steps, 0);
+  EXPECT_EQ(off->profile().total(), 0.0);
+  EXPECT_EQ(on->profile().steps, 50);
+  EXPECT_GT(on->profile().pairs, 0.0);
+  EXPECT_GT(on->profile().walls, 0.0);
+  EXPECT_GT(on->profile().integration, 0.0);
+  EXPECT_EQ(on->profile().tools, on->profile().tools);  // not NaN
+  // The phases are parts of the steps: their sum is no more than the wall time of the run.
+  EXPECT_LT(on->profile().total(), 60.0);
+  // Profiling changes no result.
+  for (size_t i = 0; i < on->particles().size(); ++i)
+    EXPECT_EQ(on->particles().z[i], off->particles().z[i]) << i;
+  on->resetProfile();
+  EXPECT_EQ(on->profile().steps, 0);
 }

@@ -1,7 +1,11 @@
 // NeighborList: the pairs within reach against a brute-force search, in a compact bed and with
-// soil thrown far out of the bin (where the grid is capped to the bulk of the particles).
+// soil thrown far out of the bin (where the grid is capped to the bulk of the particles); the
+// same list and carried history on any thread count.
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <cmath>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -56,4 +60,44 @@ TEST(NeighborList, SoilThrownFarOutOfTheBin) {
   EXPECT_EQ(got, want);
   // The far cluster's own pairs are found: neighbours 9 mm apart with radii 5 mm.
   EXPECT_TRUE(want.count({3000, 3001}));
+}
+
+TEST(NeighborList, TheSameListAndHistoryOnAnyThreadCount) {
+  Particles p = bed(3000, 3);
+  auto build = [&](int threads) {
+    omp_set_num_threads(threads);
+    auto nl = std::make_unique<NeighborList>(0.001);
+    nl->build(p);
+    // A history on every third pair (set by hand, as a contact would), then the bed moves a
+    // little and the list is built again: each history goes to the same pair.
+    for (size_t k = 0; k < nl->pairs().size(); k += 3) nl->shear(k) = Vec3(1e-6 * k, 0, 0);
+    return nl;
+  };
+  auto one = build(1), two = build(2);
+  ASSERT_EQ(one->pairs(), two->pairs());
+  Particles before = p;
+  for (size_t i = 0; i < p.size(); ++i) p.z[i] += 2e-4 * std::sin(static_cast<double>(i));
+  omp_set_num_threads(1);
+  one->build(p);
+  omp_set_num_threads(2);
+  two->build(p);
+  ASSERT_EQ(one->pairs(), two->pairs());
+  const std::set<std::pair<uint32_t, uint32_t>> want(one->pairs().begin(), one->pairs().end());
+  EXPECT_EQ(want, bruteForce(p, 0.001));
+  // Each remaining pair carries the value set on it: 1e-6 times its index in the first list.
+  NeighborList first(0.001);
+  first.build(before);
+  size_t carried = 0;
+  for (size_t k = 0; k < one->pairs().size(); ++k) {
+    EXPECT_EQ(one->shears()[k], two->shears()[k]) << k;
+    const long old = first.find(one->pairs()[k].first, one->pairs()[k].second);
+    const bool had = old >= 0 && old % 3 == 0 && old > 0;
+    if (had) {
+      EXPECT_EQ(one->shears()[k].x(), 1e-6 * old) << k;
+      ++carried;
+    } else if (old != 0) {
+      EXPECT_TRUE(one->shears()[k].isZero(0.0)) << k;
+    }
+  }
+  EXPECT_GT(carried, 1000u) << "the test needs pairs that keep their history";
 }

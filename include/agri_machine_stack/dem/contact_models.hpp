@@ -22,6 +22,13 @@
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
 
+// The pair loop's parts are inlined into it even where the compiler would judge them too big.
+#if defined(__GNUC__)
+#define AMS_DEM_INLINE inline __attribute__((always_inline))
+#else
+#define AMS_DEM_INLINE inline
+#endif
+
 namespace agri_machine_stack {
 namespace dem {
 
@@ -82,8 +89,8 @@ namespace detail {
 constexpr double kSqrt56 = 0.91287092917527685576;  // sqrt(5/6)
 }
 
-inline Vec3 HertzNormal::force(const PairParameters& p, const ContactInput& c, double a,
-                               double& sn) {
+AMS_DEM_INLINE Vec3 HertzNormal::force(const PairParameters& p, const ContactInput& c, double a,
+                                       double& sn) {
   sn = 2.0 * p.e_star * a;
   const double elastic = 4.0 / 3.0 * p.e_star * a * c.overlap;
   const double vn = c.v_rel.dot(c.normal);
@@ -91,8 +98,9 @@ inline Vec3 HertzNormal::force(const PairParameters& p, const ContactInput& c, d
   return (elastic + damping) * c.normal;
 }
 
-inline Vec3 MindlinTangential::force(const PairParameters& p, const ContactInput& c, double a,
-                                     double sqrt_sn_m, double load, double dt, Vec3& xi) {
+AMS_DEM_INLINE Vec3 MindlinTangential::force(const PairParameters& p, const ContactInput& c,
+                                             double a, double sqrt_sn_m, double load, double dt,
+                                             Vec3& xi) {
   const Vec3 vt = c.v_rel - c.v_rel.dot(c.normal) * c.normal;
   // Keep the history in the tangent plane (rotate it with the contact, length preserved).
   const double len2_before = xi.squaredNorm();
@@ -110,7 +118,7 @@ inline Vec3 MindlinTangential::force(const PairParameters& p, const ContactInput
   const double mag2 = ft.squaredNorm();
   if (mag2 > cap * cap) {
     ft *= cap / std::sqrt(mag2);
-    xi = -(ft - damping) / st;  // the spring holds what the cap allows (LIGGGHTS)
+    xi = (damping - ft) * (1.0 / st);  // the spring holds what the cap allows (LIGGGHTS)
   }
   return ft;
 }
@@ -123,8 +131,8 @@ inline Vec3 ConstantTorqueRolling::torque(const PairParameters& p, double load, 
   return -p.rolling_friction * load * r * w / wn;
 }
 
-inline ContactForce hertzMindlin(const PairParameters& p, const ContactInput& c, double dt,
-                                 Vec3& xi) {
+AMS_DEM_INLINE ContactForce hertzMindlin(const PairParameters& p, const ContactInput& c, double dt,
+                                         Vec3& xi) {
   ContactForce out;
   double sn = 0.0;
   Vec3 fn;

@@ -34,6 +34,7 @@ class NeighborList {
   /// history lives in a flat array beside the pairs instead of a hash map).
   Vec3& shear(size_t k) { return shear_[k]; }
   const std::vector<Vec3>& shears() const { return shear_; }
+  Vec3* shearData() { return shear_.data(); }
   /// Per pair: 1 while its history may be non-zero (so a pair apart costs one byte, not a
   /// write of its history, per step). Set it when the history is written.
   std::vector<uint8_t>& held() { return held_; }

@@ -49,15 +49,6 @@ struct Particles {
     ty[i] += t.y();
     tz[i] += t.z();
   }
-  /// Half kick of particle i: v += a f, w += b T (a = dt / 2m, b = dt / 2I, or 0).
-  void kick(size_t i, double a, double b) {
-    vx[i] += a * fx[i];
-    vy[i] += a * fy[i];
-    vz[i] += a * fz[i];
-    wx[i] += b * tx[i];
-    wy[i] += b * ty[i];
-    wz[i] += b * tz[i];
-  }
   /// Reorders every array: the new particle k is the old order[k].
   void permute(const std::vector<uint32_t>& order);
   /// Bytes of particle state per particle (for the benchmarks' memory figure).

@@ -14,6 +14,7 @@
 #include "agri_machine_stack/dem/contact_models.hpp"
 #include "agri_machine_stack/dem/lost_particles.hpp"
 #include "agri_machine_stack/dem/neighbor_list.hpp"
+#include "agri_machine_stack/dem/pair_kernel.hpp"
 #include "agri_machine_stack/dem/parallel_bond.hpp"
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
@@ -39,6 +40,20 @@ struct SimulationOptions {
   double max_speed = 100.0;   ///< m/s; faster means a blow-up
   long reorder_every = 1000;  ///< steps between sorting the particles by cell (locality); 0: never
   ActiveRegionOptions active_region;
+  bool profile = false;  ///< time the step's phases (StepProfile); a few clock reads per step
+};
+
+/// Where the steps' time went (s of wall time, summed since the start or the last reset),
+/// when SimulationOptions::profile is on.
+struct StepProfile {
+  double integration = 0.0;  ///< the half kicks and the drift, clumps included
+  double neighbours = 0.0;   ///< list builds, sorting, the active region, lost particles
+  double pairs = 0.0;        ///< particle-particle contacts
+  double bonds = 0.0;
+  double walls = 0.0;
+  double tools = 0.0;
+  long steps = 0;
+  double total() const { return integration + neighbours + pairs + bonds + walls + tools; }
 };
 
 struct StepStats {
@@ -124,6 +139,9 @@ class Simulation {
   double dt() const { return dt_; }
   const MaterialTable& materials() const { return mat_; }
   const NeighborList& neighbors() const { return *nl_; }
+  /// The phases' times (all zero unless options().profile).
+  const StepProfile& profile() const { return profile_; }
+  void resetProfile() { profile_ = StepProfile(); }
 
   /// Contact history (tangential displacement) keyed by pair, as checkpoints store it; walls
   /// use key (i, 2^31 + w), tools (i, 3 * 2^30 + t). Built from the flat arrays on demand.
@@ -159,16 +177,43 @@ class Simulation {
  private:
   /// First half kick and drift; returns the largest squared displacement since the last
   /// neighbour build (huge when the list does not match the particles).
+  /// A half kick's arrays as plain pointers (none aliases another: kept in registers).
+  struct Kick {
+    double* __restrict vx;
+    double* __restrict vy;
+    double* __restrict vz;
+    double* __restrict wx;
+    double* __restrict wy;
+    double* __restrict wz;
+    const double* __restrict fx;
+    const double* __restrict fy;
+    const double* __restrict fz;
+    const double* __restrict tx;
+    const double* __restrict ty;
+    const double* __restrict tz;
+    const double* __restrict inv_mass;
+    const double* __restrict inv_inertia;
+    /// Half kick of particle i: v += a f, w += b T (a = dt / 2m, b = dt / 2I, or 0).
+    void apply(size_t i, double a, double b) const {
+      vx[i] += a * fx[i];
+      vy[i] += a * fy[i];
+      vz[i] += a * fz[i];
+      wx[i] += b * tx[i];
+      wy[i] += b * ty[i];
+      wz[i] += b * tz[i];
+    }
+  };
+  Kick kickArrays();
   double kickDrift();
   /// Second half kick; returns the first particle that blew up (NaN or too fast), or -1.
   long finalKick();
   void computeForces(StepStats& s);
   /// Force of pair k on i and the torques on i and j; false (and the history cleared) when
   /// the pair does not interact.
-  bool pairContact(size_t k, Vec3& f, Vec3& ti, Vec3& tj);
+  PairKernel pairKernel();
   /// Gravity, then every pair force, of the particles of thread range t (see ForcePartition);
   /// walls too when `walls`. Returns the contacts.
-  long forcesOfRange(int t, bool walls);
+  long forcesOfRange(int t);
   void preparePartition();
   void prepareWallCandidates();
   /// Range t's wall contacts (candidates only); returns the contacts.
@@ -182,8 +227,7 @@ class Simulation {
   void applyHistory(const History& h);
   /// Moves the topology to new particle indices (Topology::remap) and marks moves_ stale.
   void remapTopology(const std::vector<uint32_t>& to_new);
-  void wallForce(uint32_t i, size_t w, StepStats& s);
-  void bondForce(Bond& b);
+  void bondForces();
   void toolForces(StepStats& s);
   /// Parks and freezes the particles and clumps outside the domain; true when any was.
   bool retireLeavers();
@@ -231,6 +275,19 @@ class Simulation {
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
   double dt_ = 0.0, t_ = 0.0;
   long step_ = 0;
+  StepProfile profile_;
+  std::vector<PairPosition> pair_pos_;  ///< the pair loop's packed copies, this step
+  std::vector<PairMotion> pair_motion_;
+  std::vector<PairLoad> pair_load_;  ///< the pair loop's sums, this step
+  struct BondLoad {
+    Vec3 force, torque_i, torque_j;  ///< on i (-force on j), this step
+    bool active = false;
+  };
+  std::vector<BondLoad> bond_out_;  ///< per bond, this step
+  bool pair_data_packed_ = false;   ///< this step's drift wrote them, and nothing moved since
+  /// Adds the time since the last call to `phase` (when profiling).
+  void lap(double StepProfile::*phase);
+  double lap_start_ = 0.0;
 };
 
 inline uint64_t pairKey(uint32_t i, uint32_t j) { return (static_cast<uint64_t>(i) << 32) | j; }

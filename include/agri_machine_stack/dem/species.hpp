@@ -75,6 +75,8 @@ class MaterialTable {
   size_t count() const { return species_.size(); }
   int index(const std::string& name) const;  ///< throws DemError naming the species
   const PairParameters& pair(int a, int b) const { return pairs_[static_cast<size_t>(a) * n_ + b]; }
+  /// Every pair's parameters, [a * count() + b] (the pair loop's table).
+  const PairParameters* pairTable() const { return pairs_.data(); }
   const Interaction& interaction(int a, int b) const;
   bool finalised() const { return n_ > 0; }
 

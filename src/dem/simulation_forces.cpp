@@ -1,0 +1,363 @@
+// The force parts of the step (Simulation::computeForces runs them in this order): particle
+// pairs in thread ranges, bonds, walls and tools. Every particle's sum runs in the same order
+// on any thread count. ROS-free.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "agri_machine_stack/dem/simulation.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+void Simulation::toolForces(StepStats& s) {
+  for (size_t k = 0; k < tools_.size(); ++k) {
+    ToolMesh& tool = *tools_[k];
+    tool.force.setZero();
+    tool.torque.setZero();
+    for (auto& f : tool.part_force) f.setZero();
+    for (auto& t : tool.part_torque) t.setZero();
+    Vec3 lo, hi;
+    tool.worldBounds(lo, hi);
+    for (size_t i = 0; i < p_.size(); ++i) {
+      if (region_.frozen_[i]) continue;  // the window holds the tools: frozen particles are far
+      const double r = p_.radius[i];
+      const Vec3 c = p_.position(i);
+      if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
+      Vec3 n, point;
+      double overlap = 0.0;
+      int part = 0;
+      Vec3& xi = tool_shear_[i * tools_.size() + k];
+      if (!tool.contact(c, r, n, overlap, point, &part)) {
+        xi.setZero();  // the contact ended: its history goes
+        continue;
+      }
+      ContactInput in;
+      in.normal = n;
+      in.overlap = overlap;
+      in.r_eff = r;
+      in.m_eff = p_.mass[i];
+      const Vec3 w = p_.spin(i);
+      in.v_rel = p_.velocity(i) + w.cross(-r * n) - tool.velocityAt(point);
+      const PairParameters& pp = mat_.pair(p_.species[i], tool.species());
+      const ContactForce f = hertzMindlin(pp, in, dt_, xi);
+      p_.addForce(i, f.force);
+      p_.addTorque(i, (-r * n).cross(f.tangential));
+      p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, w));
+      tool.force -= f.force;
+      tool.torque += (point - tool.axis_point).cross(-f.force);
+      tool.part_force[static_cast<size_t>(part)] -= f.force;
+      tool.part_torque[static_cast<size_t>(part)] += (point - tool.axis_point).cross(-f.force);
+      ++s.contacts;
+    }
+  }
+}
+
+void Simulation::bondForces() {
+  // Each bond's update is its own (in parallel); the forces are then added in bond order, so
+  // every particle's sum is the same on any thread count.
+  std::vector<Bond>& bonds = topo_.bonds_;
+  const long nb = static_cast<long>(bonds.size());
+  if (nb == 0) return;
+  bond_out_.resize(static_cast<size_t>(nb));
+  const PairPosition* __restrict pos = pair_pos_.data();
+  const PairMotion* __restrict motion = pair_motion_.data();
+  const double dt = dt_;
+#pragma omp parallel for schedule(static)
+  for (long q = 0; q < nb; ++q) {
+    Bond& b = bonds[static_cast<size_t>(q)];
+    BondLoad& out = bond_out_[static_cast<size_t>(q)];
+    out.active = false;
+    if (b.state.broken) continue;
+    const PairPosition &a = pos[b.i], &c = pos[b.j];
+    const Vec3 d(a.x - c.x, a.y - c.y, a.z - c.z);
+    const double dist = d.norm();
+    if (dist <= 0.0) continue;
+    const Vec3 n = d / dist;
+    const PairMotion &mi = motion[b.i], &mj = motion[b.j];
+    const Vec3 wi(mi.wx, mi.wy, mi.wz), wj(mj.wx, mj.wy, mj.wz);
+    BondKinematics k;
+    k.normal = n;
+    k.v_rel =
+        Vec3(mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz) + wi.cross(-a.r * n) - wj.cross(c.r * n);
+    k.w_rel = wi - wj;
+    if (!b.model.update(b.state, k, dt)) continue;
+    const Vec3 m = b.state.twist_moment * n + b.state.bend_moment;
+    out.active = true;
+    out.force = b.state.normal_force * n + b.state.shear_force;
+    out.torque_i = (-a.r * n).cross(b.state.shear_force) + m;
+    out.torque_j = (c.r * n).cross(-b.state.shear_force) - m;
+  }
+  for (long q = 0; q < nb; ++q) {
+    const BondLoad& out = bond_out_[static_cast<size_t>(q)];
+    if (!out.active) continue;
+    const Bond& b = bonds[static_cast<size_t>(q)];
+    p_.addForce(b.i, out.force);
+    p_.addForce(b.j, -out.force);
+    p_.addTorque(b.i, out.torque_i);
+    p_.addTorque(b.j, out.torque_j);
+  }
+}
+
+PairKernel Simulation::pairKernel() {
+  PairKernel k;
+  k.pos = pair_pos_.data();
+  k.motion = pair_motion_.data();
+  k.species = p_.species.data();
+  k.clump_of = topo_.clump_of_.data();
+  k.table = mat_.pairTable();
+  k.n_species = mat_.count();
+  k.shear = nl_->shearData();
+  k.held = nl_->held().data();
+  k.dt = dt_;
+  k.range = nl_->range();
+  return k;
+}
+
+void Simulation::preparePartition() {
+  ForcePartition& fp = part_;
+  const int T = std::max(1, omp_get_max_threads());
+  if (fp.built_for == nl_->builds() && fp.threads == T &&
+      fp.bound.size() == static_cast<size_t>(T) + 1 && fp.bound.back() == p_.size()) {
+    prepareWallCandidates();
+    return;
+  }
+  fp.wall_geometry.clear();  // the candidates follow the new list
+  const size_t n = p_.size();
+  const auto& pairs = nl_->pairs();
+  fp.built_for = nl_->builds();
+  fp.threads = T;
+  fp.bound.assign(T + 1, 0);
+  fp.block.assign(T + 1, 0);
+  // Split the pairs evenly (each thread's i range holds about as many pairs).
+  for (int t = 1; t < T; ++t) {
+    const size_t k = pairs.size() * static_cast<size_t>(t) / T;
+    fp.bound[t] = k < pairs.size() ? pairs[k].first : static_cast<uint32_t>(n);
+    fp.bound[t] = std::max(fp.bound[t], fp.bound[t - 1]);
+  }
+  fp.bound[T] = static_cast<uint32_t>(n);
+  for (int t = 0; t <= T; ++t) fp.block[t] = t == T ? pairs.size() : nl_->firstPairOf(fp.bound[t]);
+  auto owner = [&](uint32_t i) {
+    return static_cast<int>(std::upper_bound(fp.bound.begin(), fp.bound.end(), i) -
+                            fp.bound.begin()) -
+           1;
+  };
+  fp.cross.clear();
+  fp.cross_block.assign(T + 1, 0);
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> lower(T);
+  for (int t = 0; t < T; ++t) {
+    fp.cross_block[t] = fp.cross.size();
+    for (size_t k = fp.block[t]; k < fp.block[t + 1]; ++k) {
+      if (pairs[k].second < fp.bound[t + 1]) continue;
+      lower[owner(pairs[k].second)].emplace_back(pairs[k].second,
+                                                 static_cast<uint32_t>(fp.cross.size()));
+      fp.cross.push_back(static_cast<uint32_t>(k));
+    }
+  }
+  fp.cross_block[T] = fp.cross.size();
+  fp.lower.clear();
+  fp.lower_block.assign(T + 1, 0);
+  for (int t = 0; t < T; ++t) {
+    std::sort(lower[t].begin(), lower[t].end());  // by j, then slot (= ascending pair index)
+    fp.lower_block[t] = fp.lower.size();
+    fp.lower.insert(fp.lower.end(), lower[t].begin(), lower[t].end());
+  }
+  fp.lower_block[T] = fp.lower.size();
+  fp.out.assign(9 * fp.cross.size(), 0.0);
+  prepareWallCandidates();
+}
+
+void Simulation::prepareWallCandidates() {
+  ForcePartition& fp = part_;
+  std::vector<double> geometry;
+  for (const auto& w : walls_) {
+    for (int q = 0; q < 3; ++q) geometry.push_back(w.point[q]);
+    for (int q = 0; q < 3; ++q) geometry.push_back(w.normal[q]);
+  }
+  if (!fp.wall_geometry.empty() && geometry == fp.wall_geometry) return;
+  if (walls_.empty() && fp.wall_block.size() == fp.bound.size()) return;
+  fp.wall_geometry = geometry;
+  fp.walls.clear();
+  const size_t nw = walls_.size();
+  const double reach = nl_->skin();  // > the skin / 2 a particle may move before a rebuild
+  for (uint32_t i = 0; i < p_.size(); ++i) {
+    for (size_t w = 0; w < nw; ++w) {
+      const PlaneWall& wall = walls_[w];
+      const double dist = (p_.position(i) - wall.point).dot(wall.normal);
+      if (dist < p_.radius[i] + reach && !region_.frozen_[i]) {
+        fp.walls.emplace_back(i, static_cast<uint32_t>(w));
+      } else if (wall_held_[i * nw + w]) {
+        wall_shear_[i * nw + w].setZero();  // out of reach: its contact has ended
+        wall_held_[i * nw + w] = 0;
+      }
+    }
+  }
+  fp.wall_block.assign(fp.bound.size(), 0);
+  for (size_t t = 0; t < fp.bound.size(); ++t) {
+    fp.wall_block[t] =
+        static_cast<size_t>(std::lower_bound(fp.walls.begin(), fp.walls.end(),
+                                             std::make_pair(fp.bound[t], uint32_t{0})) -
+                            fp.walls.begin());
+  }
+}
+
+long Simulation::wallsOfRange(int t) {
+  // The candidates near a wall (prepareWallCandidates), from the pair loop's packed copies.
+  const PairPosition* __restrict pos = pair_pos_.data();
+  const PairMotion* __restrict motion = pair_motion_.data();
+  const int32_t* __restrict species = p_.species.data();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict fz = p_.fz.data();
+  double* __restrict tx = p_.tx.data();
+  double* __restrict ty = p_.ty.data();
+  double* __restrict tz = p_.tz.data();
+  Vec3* __restrict shear = wall_shear_.data();
+  uint8_t* __restrict held = wall_held_.data();
+  const PlaneWall* walls = walls_.data();
+  const size_t nw = walls_.size();
+  const double dt = dt_;
+  long contacts = 0;
+  for (size_t a = part_.wall_block[t]; a < part_.wall_block[t + 1]; ++a) {
+    const uint32_t i = part_.walls[a].first;
+    const PlaneWall& wall = walls[part_.walls[a].second];
+    const PairPosition& q = pos[i];
+    const double r = q.r;
+    const double dist = (q.x - wall.point.x()) * wall.normal.x() +
+                        (q.y - wall.point.y()) * wall.normal.y() +
+                        (q.z - wall.point.z()) * wall.normal.z();
+    const double overlap = r - dist;
+    const size_t slot = i * nw + part_.walls[a].second;
+    if (overlap <= 0.0) {
+      if (held[slot]) {
+        shear[slot].setZero();
+        held[slot] = 0;
+      }
+      continue;
+    }
+    held[slot] = 1;
+    const PairMotion& m = motion[i];
+    ContactInput c;
+    c.normal = wall.normal;
+    c.overlap = overlap;
+    c.r_eff = r;
+    c.m_eff = m.mass;
+    const Vec3 wi(m.wx, m.wy, m.wz);
+    c.v_rel = Vec3(m.vx, m.vy, m.vz) - wall.velocity + wi.cross(-r * c.normal);
+    const PairParameters& pp = mat_.pair(species[i], wall.species);
+    const ContactForce f = hertzMindlin(pp, c, dt, shear[slot]);
+    const Vec3 torque = (-r * c.normal).cross(f.tangential) +
+                        ConstantTorqueRolling::torque(pp, f.normal_load, r, wi);
+    fx[i] += f.force.x();
+    fy[i] += f.force.y();
+    fz[i] += f.force.z();
+    tx[i] += torque.x();
+    ty[i] += torque.y();
+    tz[i] += torque.z();
+    ++contacts;
+  }
+  return contacts;
+}
+
+long Simulation::forcesOfRange(int t) {
+  const ForcePartition& fp = part_;
+  const std::pair<uint32_t, uint32_t>* pairs = nl_->pairs().data();
+  const PairKernel kernel = pairKernel();
+  // The sums go into one packed row per particle (a cache line, where the six arrays would
+  // need six), and into the particle arrays at the end.
+  PairLoad* __restrict load = pair_load_.data();
+  const double* __restrict mass = p_.mass.data();
+  const double gx = opt_.gravity.x(), gy = opt_.gravity.y(), gz = opt_.gravity.z();
+  long contacts = 0;
+  for (uint32_t i = fp.bound[t]; i < fp.bound[t + 1]; ++i) {
+    load[i] = {mass[i] * gx, mass[i] * gy, mass[i] * gz, 0.0, 0.0, 0.0, 0.0, 0.0};
+  }
+  for (size_t a = fp.lower_block[t]; a < fp.lower_block[t + 1]; ++a) {
+    PairLoad& l = load[fp.lower[a].first];
+    const double* o = fp.out.data() + 9 * static_cast<size_t>(fp.lower[a].second);
+    l.fx += -o[0];
+    l.fy += -o[1];
+    l.fz += -o[2];
+    l.tx += o[6];
+    l.ty += o[7];
+    l.tz += o[8];
+  }
+  // Two passes over each chunk of pairs (LIGGGHTS' pair loop does one): first the distance
+  // test, keeping the pairs in reach (about half) and the cross slots in pair order; then the
+  // contacts, without a branch that goes either way at random. A chunk's list stays in L1.
+  constexpr size_t kChunk = 512;
+  uint32_t nk[kChunk + 1];
+  double nd[kChunk + 1];
+  uint8_t* __restrict held = kernel.held;
+  size_t c = fp.cross_block[t];
+  const size_t c_end = fp.cross_block[t + 1];
+  size_t next_cross = c < c_end ? fp.cross[c] : static_cast<size_t>(-1);
+  size_t oc = c;  // the cross slot the contacts pass reads next
+  Vec3 f, ti, tj;
+  const size_t k_end = fp.block[t + 1];
+  for (size_t k0 = fp.block[t]; k0 < k_end; k0 += kChunk) {
+    const size_t k1 = std::min(k_end, k0 + kChunk);
+    size_t m = 0;
+    for (size_t k = k0; k < k1; ++k) {
+      if (k == next_cross) {
+        nk[m] = static_cast<uint32_t>(k);
+        nd[m++] = -1.0;  // a cross slot: its forces are in fp.out
+        ++c;
+        next_cross = c < c_end ? fp.cross[c] : static_cast<size_t>(-1);
+        continue;
+      }
+      // Branch-free: each pair is written and kept when in reach; one whose history is held
+      // and that is now out of reach (rare) lets it go.
+      const double d2 = kernel.reachable(pairs[k].first, pairs[k].second);
+      const bool in_reach = d2 > 0.0;
+      nk[m] = static_cast<uint32_t>(k);
+      nd[m] = d2;
+      m += in_reach;
+      if (held[k] & !in_reach) kernel.forget(k);
+    }
+    for (size_t e = 0; e < m; ++e) {
+      const size_t k = nk[e];
+      const uint32_t i = pairs[k].first, j = pairs[k].second;
+      PairLoad& li = load[i];
+      if (nd[e] < 0.0) {
+        const double* o = fp.out.data() + 9 * oc++;
+        li.fx += o[0];
+        li.fy += o[1];
+        li.fz += o[2];
+        li.tx += o[3];
+        li.ty += o[4];
+        li.tz += o[5];
+        continue;
+      }
+      if (!kernel.contact(k, i, j, nd[e], f, ti, tj)) continue;
+      ++contacts;
+      PairLoad& lj = load[j];
+      li.fx += f.x();
+      li.fy += f.y();
+      li.fz += f.z();
+      li.tx += ti.x();
+      li.ty += ti.y();
+      li.tz += ti.z();
+      lj.fx += -f.x();
+      lj.fy += -f.y();
+      lj.fz += -f.z();
+      lj.tx += tj.x();
+      lj.ty += tj.y();
+      lj.tz += tj.z();
+    }
+  }
+  for (uint32_t i = fp.bound[t]; i < fp.bound[t + 1]; ++i) {
+    const PairLoad& l = load[i];
+    p_.fx[i] = l.fx;
+    p_.fy[i] = l.fy;
+    p_.fz[i] = l.fz;
+    p_.tx[i] = l.tx;
+    p_.ty[i] = l.ty;
+    p_.tz[i] = l.tz;
+  }
+  return contacts;
+}
+
+}  // namespace dem
+}  // namespace agri_machine_stack
