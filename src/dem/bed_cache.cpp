@@ -14,8 +14,10 @@ namespace agri_machine_stack {
 namespace dem {
 namespace {
 
-constexpr int kBedCacheVersion =
-    3;  // 2: compaction ends at rest; 3: gentle re-pour, full tolerance
+// Bumped whenever a pour's result changes: the key holds the inputs, not the engine's code.
+// 2: compaction ends at rest; 3: gentle re-pour, full tolerance; 4: the pair loop's arithmetic
+// (PairKernel, 2026-12-18) changed the last bits of every pour.
+constexpr int kBedCacheVersion = 4;
 
 nlohmann::json boxJson(const Box& b) { return {b.x0, b.x1, b.y0, b.y1, b.z0, b.z1}; }
 Box boxOf(const nlohmann::json& j) {

@@ -41,6 +41,9 @@ class SlurmSweep(Base):
     def env(self):
         e = dict(self.cluster.env)
         e.pop("AGRI_BED_CACHE", None)  # the sweep's own cache on its folder
+        # The local backend's default cache is under XDG_CACHE_HOME: the test's own, so a bed
+        # left in the user's cache by another build is never read.
+        e["XDG_CACHE_HOME"] = os.path.join(self.tmp, "xdg_cache")
         e["OMP_NUM_THREADS"] = "1"
         return e
 
