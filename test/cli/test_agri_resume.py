@@ -4,9 +4,12 @@ periodic checkpoint before it: the same summary, tool.csv, tool_parts.csv, frame
 state as the uninterrupted pass, byte for byte; a resume that cannot go on is refused."""
 import json
 import os
+import queue
+import re
 import shutil
 import subprocess
 import sys
+import threading
 import time
 import unittest
 
@@ -38,16 +41,45 @@ class Resume(Base):
         self.assertEqual(ja["vtk_frames_written"], 2)
 
     def interrupt(self, scen, out, sig):
-        """Starts a pass and sends `sig` once its first periodic checkpoint is written."""
-        p = subprocess.Popen([AGRI, "dem", "run", scen], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        """Starts a pass and sends `sig` once its first periodic checkpoint is written and the
+        progress shows the pass past it (so tool.csv has rows after the checkpoint)."""
+        p = subprocess.Popen([AGRI, "dem", "run", scen], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                              text=True)
+        progress = queue.Queue()
+        err = []
+
+        def read():
+            for line in p.stderr:
+                err.append(line)
+                m = re.match(r"\[dem\] t = ([0-9.]+) s \(pass\)", line)
+                if m:
+                    progress.put(float(m.group(1)))
+
+        reader = threading.Thread(target=read, daemon=True)
+        reader.start()
         state = os.path.join(out, "checkpoint.pass.json")
         deadline = time.monotonic() + 90 * TIMEOUT_SCALE
-        while not os.path.exists(state) and p.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.05)
-        self.assertTrue(os.path.exists(state), "no periodic checkpoint in time")
+        tool_bytes = None
+        while tool_bytes is None and p.poll() is None and time.monotonic() < deadline:
+            try:  # the file is written whole (renamed into place)
+                with open(state) as f:
+                    tool_bytes = json.load(f)["tool_csv_bytes"]
+            except (FileNotFoundError, ValueError):
+                time.sleep(0.05)
+        self.assertIsNotNone(tool_bytes, "no periodic checkpoint in time")
+        # The last tool.csv row the checkpoint holds gives its pass time. Rows come every 2 ms
+        # and the progress lines round to 1 ms: a progress line more than 4 ms later means a
+        # row after the checkpoint (the periodic-checkpoint resume below needs one).
+        with open(os.path.join(out, "tool.csv")) as f:
+            last = f.read(tool_bytes).splitlines()[-1].split(",")[0]
+        last_row_t = 0.0 if last == "t_s" else float(last)
+        t = -1.0
+        while t <= last_row_t + 0.004:
+            t = progress.get(timeout=60 * TIMEOUT_SCALE)
         p.send_signal(sig)
-        _, err = p.communicate(timeout=60 * TIMEOUT_SCALE)
+        p.wait(timeout=60 * TIMEOUT_SCALE)
+        reader.join(timeout=60 * TIMEOUT_SCALE)
+        err = "".join(err)
         self.assertEqual(p.returncode, 130, err)
         ckpt = os.path.join(out, "interrupted.ckpt")
         self.assertIn(f"checkpoint {ckpt}", err)
