@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "agri_machine_stack/dem/pair_kernel.hpp"
-
 namespace agri_machine_stack {
 namespace dem {
 
@@ -44,20 +42,6 @@ Vec3 JkrNormal::force(const PairParameters& p, const ContactInput& c, double a, 
   const double vn = c.v_rel.dot(c.normal);
   const double damping = 2.0 * detail::kSqrt56 * p.beta * std::sqrt(sn * c.m_eff) * vn;
   return (elastic + damping) * c.normal;
-}
-
-void packPairData(const Particles& p, std::vector<PairPosition>& pos,
-                  std::vector<PairMotion>& motion) {
-  const long n = static_cast<long>(p.size());
-  pos.resize(p.size());
-  motion.resize(p.size());
-  PairPosition* __restrict a = pos.data();
-  PairMotion* __restrict b = motion.data();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    a[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
-    b[i] = {p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.mass[i], 0.0};
-  }
 }
 
 double hertzEnergy(const PairParameters& p, double r_eff, double d) {

@@ -6,9 +6,8 @@
 
 namespace agri_machine_stack {
 namespace dem {
-namespace {
 
-double kineticPart(const Simulation& sim) {
+double EnergyAccount::kineticOf(const Simulation& sim) {
   const Particles& p = sim.particles();
   double e = 0.0;
   for (const Clump& c : sim.clumps()) e += 0.5 * c.mass * c.v.squaredNorm() + c.rotationalEnergy();
@@ -20,16 +19,12 @@ double kineticPart(const Simulation& sim) {
   return e;
 }
 
-}  // namespace
-
-double EnergyAccount::kineticOf(const Simulation& sim) { return kineticPart(sim); }
-
 EnergyAccount EnergyAccount::of(const Simulation& sim) {
   const Particles& p = sim.particles();
   const MaterialTable& mat = sim.materials();
   const Vec3& g = sim.options().gravity;
   EnergyAccount a;
-  a.kinetic = kineticPart(sim);
+  a.kinetic = kineticOf(sim);
   for (const Clump& c : sim.clumps()) a.gravitational -= c.mass * g.dot(c.x);
   for (size_t i = 0; i < p.size(); ++i) {
     if (sim.topology().clumpOf(i) < 0) a.gravitational -= p.mass[i] * g.dot(p.position(i));

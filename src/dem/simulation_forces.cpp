@@ -11,6 +11,20 @@
 namespace agri_machine_stack {
 namespace dem {
 
+void packPairData(const Particles& p, std::vector<PairPosition>& pos,
+                  std::vector<PairMotion>& motion) {
+  const long n = static_cast<long>(p.size());
+  pos.resize(p.size());
+  motion.resize(p.size());
+  PairPosition* __restrict a = pos.data();
+  PairMotion* __restrict b = motion.data();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    a[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
+    b[i] = {p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.mass[i], 0.0};
+  }
+}
+
 void Simulation::toolForces(StepStats& s) {
   for (size_t k = 0; k < tools_.size(); ++k) {
     ToolMesh& tool = *tools_[k];
