@@ -23,18 +23,12 @@ START, END = "<!-- soil-calibration:start -->", "<!-- soil-calibration:end -->"
 
 # Targets the studies print (spec section 5); the PLANT target is CHOSEN (the VRT firmness,
 # the only one the studies give), PLOW takes CULT's fitted bonds (both the region's heavy clay).
-# The CULT fit (shear, cohesion_pa = 1.66e5 Pa, the heavy clay's [sigma]) is run only with
-# --fit-cult: its cohesion tops out near 140 kPa (materials_cult.yaml), so the fit cannot
-# converge, and the table shows the shear test at the CHOSEN strengths.
 FITS = {
     "vrt": ("cone", "cone_index_pa", 3.21e5, "VRT firmness"),
+    "cult": ("shear", "cohesion_pa", 1.66e5, "CULT heavy-clay shear strength [sigma], read as cohesion"),
     "plant": ("cone", "cone_index_pa", 3.21e5, "CHOSEN: the VRT firmness"),
 }
-CULT_FIT = ("shear", "cohesion_pa", 1.66e5, "CULT heavy-clay shear strength [sigma], read as cohesion")
-# The heavy clays' shear boxes at the normal stresses of a laboratory test on clay: under the
-# 10-50 kPa default the bonded upper half tips and lifts the dead-load lid before its bonds
-# break, and the cohesion tops out near 140 kPa whatever the strength (measured on CULT at
-# x 4 and x 8 of 1.66e5 Pa: 136, 138 kPa).
+# The heavy clays' shear boxes at the normal stresses of a laboratory test on clay.
 EXTRA = {"cult": {"shear": ["--normal-stress", "5e4", "1e5", "2e5"]},
          "plow": {"shear": ["--normal-stress", "5e4", "1e5", "2e5"]}}
 SOILS = ("vrt", "plow", "cult", "plant")
@@ -84,7 +78,9 @@ def table(results):
             elif test == "repose":
                 meas = f"angle {r['angle_deg']:.1f} deg"
             elif test == "shear":
-                meas = f"c {r['cohesion_pa'] / 1e3:.1f} kPa, phi {r['friction_angle_deg']:.1f} deg"
+                peak = max(p["peak_displacement_m"] for p in r["points"])
+                meas = (f"c {r['cohesion_pa'] / 1e3:.1f} kPa, phi {r['friction_angle_deg']:.1f} deg, "
+                        f"peaks by {1e3 * peak:.0f} mm" + ("" if r.get("peaked") else " (NOT all peaked)"))
             else:
                 meas = f"cone index {r['cone_index_pa'] / 1e3:.0f} kPa (base {1e3 * r['base_diameter_m']:.0f} mm)"
             if "fit" in r:
@@ -99,7 +95,6 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--only", default=",".join(SOILS))
     ap.add_argument("--tests", default=",".join(TESTS))
-    ap.add_argument("--fit-cult", action="store_true", help="also fit CULT's cohesion (does not converge)")
     ap.add_argument("--agri", default=os.path.join(SRC, "_build", "devel", "lib", "agri_machine_stack", "agri"))
     a = ap.parse_args()
     soils = [s for s in a.only.split(",") if s]
@@ -116,7 +111,7 @@ def main():
     results = json.load(open(store)) if os.path.exists(store) else {}
     for soil in soils:
         for test in tests:
-            fit = CULT_FIT if soil == "cult" and a.fit_cult else FITS.get(soil)
+            fit = FITS.get(soil)
             r = run(a.agri, soil, test, fit if fit and fit[0] == test else None)
             results.setdefault(soil, {})[test] = r
             with open(store, "w") as f:

@@ -2,8 +2,8 @@
 """PNG of one `agri dem calibrate` result: calibration_plot.py RESULT.json OUT.png.
 
 density: porosity of 1-diameter slices against height; repose: the heap's flank and its
-fitted line; shear: shear stress against displacement per normal stress, and the peaks
-with the Mohr-Coulomb line; cone: resistance against base depth, the averaged range shaded.
+fitted line; shear: shear stress (and the broken bonds) against displacement per normal stress, and
+the peaks with the Mohr-Coulomb line; cone: resistance against base depth, the averaged range shaded.
 """
 import json
 import math
@@ -23,12 +23,21 @@ def main(src, out):
     title = f"{test}: {j['scenario'].split('/')[-1]} ({bonded})"
     if test == "shear":
         fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+        bonds = a.twinx() if any(c.get("broken_bonds") for c in j["curves"]) else None
         for c in j["curves"]:
-            a.plot([1e3 * x for x in c["displacement_m"]], [1e-3 * t for t in c["shear_stress_pa"]],
-                   label=f"sigma = {c['normal_stress_pa'] / 1e3:g} kPa")
+            x = [1e3 * v for v in c["displacement_m"]]
+            line, = a.plot(x, [1e-3 * t for t in c["shear_stress_pa"]],
+                           label=f"sigma = {c['normal_stress_pa'] / 1e3:g} kPa")
+            if bonds is not None:
+                bonds.plot(x, c["broken_bonds"], ":", color=line.get_color())
+        for p in j["points"]:  # the peaks; hollow where the stress still rose at the end
+            a.plot(1e3 * p["peak_displacement_m"], 1e-3 * p["peak_shear_stress_pa"], "o",
+                   color="k", mfc="k" if p.get("peaked", True) else "none")
         a.set_xlabel("shear displacement (mm)")
         a.set_ylabel("shear stress (kPa)")
-        a.legend()
+        if bonds is not None:
+            bonds.set_ylabel("bonds broken since shearing began (dotted)")
+        a.legend(loc="upper left")
         s = [p["peak_normal_stress_pa"] / 1e3 for p in j["points"]]
         t = [p["peak_shear_stress_pa"] / 1e3 for p in j["points"]]
         b.plot(s, t, "o", label="peaks")

@@ -1,6 +1,6 @@
 # CULT soil-bin materials. Units SI. All keys required. The spec gives no CULT DEM soil: the
-# species and contacts are the PLOW study's heavy clay (CHOSEN), the bonds calibrated toward
-# the CULT heavy clay's shear strength [sigma] = 166 kPa (not reached: see the bonds below).
+# species and contacts are the PLOW study's heavy clay (CHOSEN), the bonds calibrated to the
+# CULT heavy clay's shear strength [sigma] = 166 kPa (see the bonds below).
 species:
   tool:   {density: 7865, shear_modulus: 7.9e10, poisson: 0.3}   # steel
   tilled: {density: 2315, shear_modulus: 1.82e6, poisson: 0.37}  # soil (particle density)
@@ -18,18 +18,17 @@ interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain He
   - {a: straw,  b: straw,  restitution: 0.23, friction: 0.45, rolling_friction: 0.25}     # CHOSEN: PLANT's straw-straw
   - {a: tool,   b: tool,   restitution: 0.5, friction: 0.5, rolling_friction: 0.0}       # never in contact
 # Hertz-Mindlin with bonding (keys as in materials_vrt.yaml). CHOSEN stiffness: k_n = 4e8
-# N/m^3 (k_n A = 3.1e4 N/m), k_s = k_n / 2: stiff enough that a bond breaks within about a
-# millimetre of relative motion, as a cemented clay does. The Hertz stiffness of this soft
-# clay (G = 1.82e6 Pa; 3.7e7 N/m^3 at a 0.1 mm overlap) lets a bond stretch 9 mm first, and
-# the shear box's peak then stays at 33.5 kPa from x 1 to x 16 of the strength (measured):
-# nothing to calibrate. Soft enough for the PLOW scenario's step (1.08e-4 s, under a tenth
-# of the bond period, 1.2e-3 s). Strengths: `agri dem calibrate shear
-# bench/soil_columns/cult.yaml --normal-stress 5e4 1e5 2e5 --fit cohesion_pa=1.66e5` (the
-# heavy clay's shear strength [sigma] read as the Mohr-Coulomb cohesion) does NOT reach its
-# target: from 1.66e5 Pa the cohesion goes 66.6, 103.5, 139.3, 141.7 kPa at x 1, 2, 4, 8 and
-# stays there (bench/README.md, "Soil calibration"). CHOSEN: x 4, 6.64e5 Pa, the weakest bonds
-# at that plateau.
+# N/m^3 (k_n A = 3.1e4 N/m), k_s = k_n / 2. The Hertz stiffness of this soft clay (G = 1.82e6
+# Pa; 3.7e7 N/m^3 at a 0.1 mm overlap) lets a bond stretch 9 mm before it breaks, and the
+# shear box then shows 33.5 kPa from x 1 to x 16 of the strength (measured): the sample never
+# fails within the travel. Soft enough for the PLOW scenario's step. Strengths: fitted by
+# `agri dem calibrate shear bench/soil_columns/cult.yaml --normal-stress 5e4 1e5 2e5 --fit
+# cohesion_pa=1.66e5` (the heavy clay's shear strength [sigma] read as the Mohr-Coulomb
+# cohesion): x 0.771 of 6.64e5 Pa, 5.12e5 Pa, gives c = 169 kPa, phi = 5.4 deg (2026-12-20).
+# The bonded samples peak late, at 24-27 mm of a 120 mm box (a clay in a laboratory box peaks
+# within a few mm): this bond stiffness makes a soil softer than the clay. An earlier fit
+# stopped the box at 24 mm, before the peak, and read a plateau near 140 kPa as the top.
 bonds:
-  - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 6.64e5, critical_shear: 6.64e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 6.64e5, critical_shear: 6.64e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: pan,    b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 6.64e5, critical_shear: 6.64e5, radius_ratio: 1.0, gap: 0.0005}
+  - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 5.12e5, critical_shear: 5.12e5, radius_ratio: 1.0, gap: 0.0005}
+  - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 5.12e5, critical_shear: 5.12e5, radius_ratio: 1.0, gap: 0.0005}
+  - {a: pan,    b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 5.12e5, critical_shear: 5.12e5, radius_ratio: 1.0, gap: 0.0005}

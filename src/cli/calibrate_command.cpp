@@ -2,6 +2,7 @@
 // cone) of a scenario's soil, with progress on stderr, the figures as JSON on stdout (and
 // --json FILE), a PNG (--plot FILE) and, with --fit KEY=TARGET, the bond strength that makes
 // the test give the target.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,6 +29,8 @@ struct CalibrateOptions {
   bool unbonded = false;
   std::vector<double> normal_stress;
   double speed = 0.0, tolerance = 0.05;
+  double displacement = 0.0;
+  bool displacement_given = false;
 };
 
 /// Keys --fit may name, per test: the figures that rise with the bond strength.
@@ -64,6 +67,7 @@ nlohmann::json runOnce(const CalibrateOptions& o, const dem::SoilSpec& soil,
     dem::ShearOptions so;
     if (!o.normal_stress.empty()) so.normal_stress = o.normal_stress;
     if (o.speed > 0) so.speed = o.speed;
+    if (o.displacement_given) so.displacement = o.displacement;
     const auto r = dem::shearTest(soil, so, progress);
     j["cohesion_pa"] = r.cohesion;
     j["friction_angle_deg"] = r.friction_angle_deg;
@@ -71,15 +75,20 @@ nlohmann::json runOnce(const CalibrateOptions& o, const dem::SoilSpec& soil,
     j["bond_count"] = r.bonds;
     j["points"] = nlohmann::json::array();
     j["curves"] = nlohmann::json::array();
+    // Every curve passed its peak: the cohesion is a strength, not a lower bound of one.
+    j["peaked"] = std::all_of(r.curves.begin(), r.curves.end(),
+                              [](const dem::ShearCurve& c) { return c.peaked; });
     for (const auto& c : r.curves) {
       j["points"].push_back({{"normal_stress_pa", c.normal_stress},
                              {"peak_shear_stress_pa", c.peak_shear_stress},
                              {"peak_normal_stress_pa", c.peak_normal_stress},
-                             {"peak_displacement_m", c.peak_displacement}});
+                             {"peak_displacement_m", c.peak_displacement},
+                             {"peaked", c.peaked}});
       j["curves"].push_back({{"normal_stress_pa", c.normal_stress},
                              {"displacement_m", c.displacement},
                              {"shear_stress_pa", c.shear_stress},
-                             {"measured_normal_stress_pa", c.measured_normal_stress}});
+                             {"measured_normal_stress_pa", c.measured_normal_stress},
+                             {"broken_bonds", c.broken_bonds}});
     }
   } else {
     dem::ConeOptions co;
@@ -141,6 +150,10 @@ void calibrate(const CalibrateOptions& o) {
         throw dem::DemError("--normal-stress " + std::to_string(s) + ": must be > 0 Pa");
     }
   }
+  if (o.displacement_given && o.test != "shear")
+    throw dem::DemError("--displacement is for the shear test");
+  if (o.displacement_given && !(o.displacement > 0 && std::isfinite(o.displacement)))
+    throw dem::DemError("--displacement " + std::to_string(o.displacement) + ": must be > 0 m");
   if (!(o.tolerance > 0 && o.tolerance < 1)) throw dem::DemError("--tolerance must lie in (0, 1)");
   const dem::SoilBinConfig cfg = dem::loadSoilBinConfig(o.scenario);
   dem::SoilSpec soil = dem::soilOf(cfg);
@@ -172,6 +185,14 @@ void calibrate(const CalibrateOptions& o) {
         [&](const dem::SoilSpec& s) {
           nlohmann::json r = runOnce(o, s, progress);
           const double m = r[fit_key].get<double>();
+          if (r.contains("peaked") && !r["peaked"].get<bool>()) {
+            throw dem::DemError("--fit " + o.fit + ": in fit run " +
+                                std::to_string(runs.size() + 1) +
+                                " the shear stress still rises at the end of the travel, so " +
+                                fit_key + " = " + std::to_string(m) +
+                                " is only a lower bound (a longer --displacement may reach the "
+                                "peak)");
+          }
           runs.push_back(r);
           return m;
         },
@@ -241,11 +262,17 @@ void addCalibrateCommand(CLI::App& dem_app) {
   c->add_option("--tolerance", o->tolerance, "relative tolerance of --fit (default 0.05)");
   c->add_option("--normal-stress", o->normal_stress,
                 "shear: normal stresses in Pa, 3 or more (default 10e3 25e3 50e3)");
+  CLI::Option* travel =
+      c->add_option("--displacement", o->displacement,
+                    "shear: m of travel of the upper half (default 20 % of the box side)");
   c->add_option("--speed", o->speed,
                 "m/s: cone push (default 0.1), shear box (0.02) or cylinder lift (0.05)");
   c->add_flag("--unbonded", o->unbonded,
               "drop the materials file's bonds (the same soil without cohesion)");
-  c->callback([o]() { calibrate(*o); });
+  c->callback([o, travel]() {
+    o->displacement_given = travel->count() > 0;
+    calibrate(*o);
+  });
 }
 
 }  // namespace cli

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "agri_machine_stack/dem/energy.hpp"
+#include "agri_machine_stack/dem/soil_sample.hpp"
 
 namespace agri_machine_stack {
 namespace dem {
@@ -65,6 +66,21 @@ BedInfo generateBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int 
   layer(top, top + s.tilled_depth, s.tilled_porosity, tilled, info.generated_porosity_tilled);
   info.count = sim.particles().size() - info.first;
   return info;
+}
+
+std::shared_ptr<ToolMesh> openEntry(Simulation& sim, double width, double sill_top, int species) {
+  for (size_t k = 0; k < sim.walls().size(); ++k) {
+    const PlaneWall& w = sim.walls()[k];
+    if (w.normal.x() > 0.99 && std::abs(w.point.x()) < 1e-12)
+      sim.moveWall(k, Vec3(-1e3, w.point.y(), w.point.z()), w.velocity);
+  }
+  if (!(sill_top > 0)) return nullptr;
+  auto sill = std::make_shared<ToolMesh>(
+      "entry sill", quad({0, 0, 0}, {0, width, 0}, {0, width, sill_top}, {0, 0, sill_top}),
+      species);
+  sill->setMotion(Eigen::Isometry3d::Identity(), Vec3::Zero(), Vec3::Zero());
+  sim.addTool(sill);
+  return sill;
 }
 
 double settle(Simulation& sim, double ke, double max_time) {

@@ -420,16 +420,11 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
   surface_straw_before_ = surfaceStrawMass(before_);
   rotor_.z_bottom = mean_surface_ - cfg_.depth;
   sim.addTool(rotor_.mesh);
-  // The rotor enters through the bin's open start: the x = 0 end wall goes before the pass
-  // (a blade sweeping through a wall would crush the soil against it). Moved far off rather
-  // than removed, so the walls keep their indices.
-  if (cfg_.open_entry) {
-    for (size_t k = 0; k < sim.walls().size(); ++k) {
-      const PlaneWall& w = sim.walls()[k];
-      if (w.normal.x() > 0.99 && std::abs(w.point.x()) < 1e-12)
-        sim.moveWall(k, Vec3(-1e3, w.point.y(), w.point.z()), w.velocity);
-    }
-  }
+  // The rotor enters through the bin's open start (a blade sweeping through a wall would crush
+  // the soil against it). A sill stays up to the pan's top, two diameters under the rotor: a
+  // bonded bed would otherwise slide out on the floor, pushed as one slab.
+  if (cfg_.open_entry)
+    openEntry(sim, bed.width, std::min(bed.pan_depth, rotor_.z_bottom - 4 * bed.radius_max), tool_);
   // Soil or straw thrown more than 1 m from the bin (or 1 m above its surface: it would land
   // long after the measurement) is lost, as atoms leaving a LIGGGHTS box.
   sim.setDomain(Vec3(-1.0, -1.0, -0.05),

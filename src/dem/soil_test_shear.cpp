@@ -15,8 +15,10 @@
 // soil), and rises or sinks freely as the soil dilates or contracts under shear.
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "agri_machine_stack/dem/soil_sample.hpp"
 
@@ -91,6 +93,27 @@ ShearBox buildBox(Simulation& sim, double L, double H, double dmax, double d, do
 
 }  // namespace
 
+void ShearPeak::add(double displacement, double shear_stress, double normal_stress) {
+  x_.push_back(displacement);
+  tau_.push_back(shear_stress);
+  sigma_.push_back(normal_stress);
+  const size_t k = x_.size();
+  if (k < w_) return;
+  double s = 0.0, m = 0.0;
+  for (size_t q = k - w_; q < k; ++q) {
+    s += tau_[q];
+    m += sigma_[q];
+  }
+  s /= static_cast<double>(w_);
+  if (!found_ || s > stress_) {
+    found_ = true;
+    stress_ = s;
+    normal_ = m / static_cast<double>(w_);
+    at_ = x_[k - w_ + w_ / 2];
+    end_ = x_[k - 1];
+  }
+}
+
 ShearResult shearTest(const SoilSpec& soil, const ShearOptions& opt, const TestProgress& progress) {
   if (opt.normal_stress.size() < 3) {
     throw DemError("shear: needs 3 or more normal stresses (--normal-stress), not " +
@@ -103,11 +126,17 @@ ShearResult shearTest(const SoilSpec& soil, const ShearOptions& opt, const TestP
   const double d = soil.meanDiameter();
   const double L = opt.length > 0 ? opt.length : std::max(0.1, 12.0 * d);
   const double H = 0.5 * L;
-  const double dmax = opt.displacement > 0 ? opt.displacement : 0.2 * L;
-  if (!(opt.speed > 0) || !(opt.consolidate_max > 0) || !(dmax < 0.5 * L)) {
-    throw DemError(
-        "shear: needs speed > 0 m/s, consolidation time > 0 s and a displacement below half the "
-        "box");
+  // A travel asked for is run as asked. By default the shear runs 20 % of the side and goes on,
+  // up to 45 %, while the stress still rises: a stiff bonded clay peaks late.
+  const bool fixed_travel = opt.displacement > 0;
+  const double dmax = fixed_travel ? opt.displacement : 0.2 * L;
+  const double dcap = fixed_travel ? dmax : 0.45 * L;
+  if (!(opt.speed > 0) || !(opt.consolidate_max > 0)) {
+    throw DemError("shear: needs speed > 0 m/s and a consolidation time > 0 s");
+  }
+  if (!(dmax < 0.5 * L)) {
+    throw DemError("shear: the travel (--displacement) " + std::to_string(dmax) +
+                   " m must be below half the box side (" + std::to_string(0.5 * L) + " m)");
   }
   BedSpec bed = soil.bed;
   bed.length = bed.width = L;
@@ -127,7 +156,7 @@ ShearResult shearTest(const SoilSpec& soil, const ShearOptions& opt, const TestP
     for (size_t i = 0; i < sim.particles().size(); ++i)
       top = std::max(top, sim.particles().z[i] + sim.particles().radius[i]);
     double z = top + 1e-3;
-    ShearBox box = buildBox(sim, L, H, dmax, d, 0.8 * soil.bed.radius_min, soil.wall, z);
+    ShearBox box = buildBox(sim, L, H, dcap, d, 0.8 * soil.bed.radius_min, soil.wall, z);
     sim.setDomain(Vec3(-L, -L, -0.05), Vec3(2 * L, 2 * L, 3 * L));
     const double dt = sim.dt();
     double mass = 0.0;
@@ -158,11 +187,14 @@ ShearResult shearTest(const SoilSpec& soil, const ShearOptions& opt, const TestP
     report(progress, (q + 0.2) / n, what + ": shearing");
     ShearCurve c;
     c.normal_stress = sigma;
+    const size_t broken0 = sim.topology().brokenBonds();
     double dx = 0.0, tau_sum = 0.0, sig_sum = 0.0;
     long samples = 0;
     const double record = 1e-4;  // m of displacement per recorded point
     double next = record;
-    while (dx < dmax) {
+    // The peak of the 1 mm moving average, and the normal stress the lid measured over it.
+    ShearPeak peak(static_cast<size_t>(std::lround(1e-3 / record)));
+    while (dx < dmax || (dx < dcap && peak.rising(dx))) {
       dx += opt.speed * dt;
       servo(opt.speed, dx);
       tau_sum += box.shearStress();
@@ -172,27 +204,27 @@ ShearResult shearTest(const SoilSpec& soil, const ShearOptions& opt, const TestP
         c.displacement.push_back(dx);
         c.shear_stress.push_back(tau_sum / samples);
         c.measured_normal_stress.push_back(sig_sum / samples);
+        c.broken_bonds.push_back(sim.topology().brokenBonds() - broken0);
+        peak.add(dx, c.shear_stress.back(), c.measured_normal_stress.back());
         tau_sum = sig_sum = 0.0;
         samples = 0;
         next += record;
         if (c.displacement.size() % 10 == 0)
-          report(progress, (q + 0.2 + 0.8 * dx / dmax) / n, what + ": shearing");
+          report(progress, (q + 0.2 + 0.8 * std::min(1.0, dx / dmax)) / n, what + ": shearing");
       }
     }
-    // Peak of the 1 mm moving average, and the normal stress the lid measured over it.
-    const size_t w = std::max<size_t>(1, static_cast<size_t>(std::lround(1e-3 / record)));
-    for (size_t k = 0; k + w <= c.shear_stress.size(); ++k) {
-      double s = 0.0, m = 0.0;
-      for (size_t q2 = k; q2 < k + w; ++q2) {
-        s += c.shear_stress[q2];
-        m += c.measured_normal_stress[q2];
-      }
-      s /= static_cast<double>(w);
-      if (s > c.peak_shear_stress || k == 0) {
-        c.peak_shear_stress = s;
-        c.peak_normal_stress = m / static_cast<double>(w);
-        c.peak_displacement = c.displacement[k + w / 2];
-      }
+    c.peak_shear_stress = peak.stress();
+    c.peak_normal_stress = peak.normalStress();
+    c.peak_displacement = peak.at();
+    // A stress still rising at the end of the travel has no peak yet: the sample has not
+    // failed, and the last value is only a lower bound of its strength.
+    c.peaked = !peak.rising(dx);
+    if (!c.peaked) {
+      std::ostringstream m;  // its own stream: std::cerr keeps its number format
+      m << "[calibrate] warning: shear: " << what << ": the stress still rises at the end of the "
+        << std::fixed << std::setprecision(0) << 1e3 * dx
+        << " mm travel (no peak: the peak is only a lower bound of the strength)\n";
+      std::cerr << m.str();
     }
     out.curves.push_back(std::move(c));
   }

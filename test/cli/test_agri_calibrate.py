@@ -76,6 +76,17 @@ class Calibrate(Base):
         self.assertIn("the materials file's bonds would read", p.stderr)
         self.assertIn("bed from the cache", p.stderr)  # the sample is poured once
 
+    def test_shear_that_has_not_peaked_is_a_lower_bound_the_fit_refuses(self):
+        # 1 mm of travel (fixed: not extended) is short of this bonded VRT sample's peak (it
+        # comes at about 2 mm, where its bonds start to break fast): each curve still rises.
+        p = agri("dem", "calibrate", "shear", self.scenario(), "--displacement", "0.001",
+                 "--fit", "cohesion_pa=1e5", ok=False)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("the stress still rises at the end of the 1 mm travel", p.stderr)
+        self.assertIn("--fit cohesion_pa=1e5: in fit run 1 the shear stress still rises", p.stderr)
+        self.assertIn("is only a lower bound", p.stderr)
+        self.assertNotIn("fitted:", p.stderr)
+
     def test_bad_input_is_refused_by_name(self):
         s = self.scenario()
         self.fails_with(["dem", "calibrate", "slump", s], "slump")
@@ -88,6 +99,10 @@ class Calibrate(Base):
         self.fails_with(["dem", "calibrate", "shear", s, "--normal-stress", "1e4", "-2e4", "3e4"], "must be > 0 Pa")
         self.fails_with(["dem", "calibrate", "cone", s, "--normal-stress", "1e4", "2e4", "3e4"], "is for the shear test")
         self.fails_with(["dem", "calibrate", "cone", s, "--tolerance", "2"], "--tolerance must lie in (0, 1)")
+        self.fails_with(["dem", "calibrate", "cone", s, "--displacement", "0.01"], "--displacement is for the shear test")
+        for bad_travel in ("-0.01", "0", "nan"):
+            self.fails_with(["dem", "calibrate", "shear", s, "--displacement", bad_travel], "--displacement", "must be > 0 m")
+        self.fails_with(["dem", "calibrate", "shear", s, "--displacement", "0.1"], "--displacement) 0.1", "below half the box side")
         bad = self.scenario([("tilled_porosity: 0.47", "tilled_porosity: 1.2")])
         self.fails_with(["dem", "calibrate", "density", bad], "bed.tilled_porosity")
         # A materials file without bonds has nothing to fit, and says which file it is.

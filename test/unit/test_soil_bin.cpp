@@ -119,3 +119,50 @@ TEST(SoilBin, HeightmapBoxesAndClodsByHand) {
   std::getline(f, first);
   EXPECT_EQ(first, "# vtk DataFile Version 3.0");
 }
+
+TEST(SoilBin, TheOpenEntryKeepsASillThatHoldsTheSoilBelowIt) {
+  // A 0.2 x 0.1 m bin with its five walls, no gravity. Two 5 mm spheres head out through the
+  // start (x = 0) at 1 m/s: one at half the sill's 20 mm height, one 30 mm up, above it.
+  SimulationOptions o;
+  o.gravity = Vec3::Zero();
+  const MaterialTable m = vrt();
+  Simulation sim(m, o);
+  const int soil = m.index("tilled"), steel = m.index("tool");
+  sim.addWall({Vec3::Zero(), Vec3::UnitZ(), steel, Vec3::Zero()});
+  sim.addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
+  sim.addWall({Vec3(0.2, 0, 0), -Vec3::UnitX(), steel, Vec3::Zero()});
+  sim.addWall({Vec3::Zero(), Vec3::UnitY(), steel, Vec3::Zero()});
+  sim.addWall({Vec3(0, 0.1, 0), -Vec3::UnitY(), steel, Vec3::Zero()});
+  const double r = 0.005;
+  sim.particles().add(Vec3(0.02, 0.05, 0.01), r, 1280.0, soil, Vec3(-1, 0, 0));
+  sim.particles().add(Vec3(0.02, 0.05, 0.03), r, 1280.0, soil, Vec3(-1, 0, 0));
+  const auto sill = openEntry(sim, 0.1, 0.02, steel);
+  ASSERT_NE(sill, nullptr);
+  ASSERT_EQ(sim.walls().size(), 5u);  // the walls keep their indices
+  EXPECT_DOUBLE_EQ(sim.walls()[1].point.x(), -1e3);
+  EXPECT_DOUBLE_EQ(sim.walls()[2].point.x(), 0.2);  // the far end stays
+  ASSERT_EQ(sim.tools().size(), 1u);
+  Vec3 lo, hi;
+  sill->worldBounds(lo, hi);
+  EXPECT_NEAR(lo.x(), 0.0, 1e-12);
+  EXPECT_NEAR(hi.x(), 0.0, 1e-12);
+  EXPECT_NEAR(hi.y(), 0.1, 1e-12);
+  EXPECT_NEAR(hi.z(), 0.02, 1e-12);
+  sim.initialise();
+  // 40 mm of travel at 1 m/s: the first reaches the sill after 15 mm and bounces back in;
+  // the second passes over it and leaves the bin.
+  sim.run(static_cast<long>(std::ceil(0.04 / sim.dt())));
+  const Particles& p = sim.particles();
+  const size_t low = p.z[0] < p.z[1] ? 0 : 1, high = 1 - low;  // sorted by cell: find them
+  EXPECT_NEAR(p.z[low], 0.01, 1e-9);
+  EXPECT_GT(p.x[low], r);
+  EXPECT_GT(p.vx[low], 0.0);
+  EXPECT_LT(p.x[high], -r);
+  EXPECT_DOUBLE_EQ(p.vx[high], -1.0);  // it met nothing on its way
+  // No sill where the tool reaches the floor: only the end wall goes.
+  Simulation open(m, o);
+  open.addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
+  EXPECT_EQ(openEntry(open, 0.1, 0.0, steel), nullptr);
+  EXPECT_TRUE(open.tools().empty());
+  EXPECT_DOUBLE_EQ(open.walls()[0].point.x(), -1e3);
+}

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -64,6 +65,58 @@ TEST(MohrCoulomb, RecoversTheLineThroughExactPoints) {
   EXPECT_NEAR(phi2, std::atan(1.5) * 180 / M_PI, 1e-9);
   EXPECT_THROW(mohrCoulomb({10e3}, {5e3}), DemError);
   EXPECT_THROW(mohrCoulomb({10e3, 10e3, 10e3}, {5e3, 6e3, 7e3}), DemError);
+}
+
+TEST(ShearPeak, TheLargestWindowMeanAndWhetherTheStressStillRises) {
+  // Points every 0.1 mm, a window of 10 points (1 mm).
+  const double mm = 1e-3;
+  // A stress that rises all the way: the peak is the last window, 19.1..20.0 mm, whose mean
+  // is 19.55 kPa at its middle point 19.6 mm, inside the last 10 % of the 20 mm travel.
+  ShearPeak rise(10);
+  for (int i = 1; i <= 200; ++i) {
+    rise.add(i * 0.1 * mm, 1e3 * i * 0.1, 50e3);
+    if (i < 10) {
+      EXPECT_FALSE(rise.found());
+    }
+  }
+  ASSERT_TRUE(rise.found());
+  EXPECT_NEAR(rise.stress(), 19.55e3, 1e-6);
+  EXPECT_NEAR(rise.at(), 19.6 * mm, 1e-12);
+  EXPECT_NEAR(rise.normalStress(), 50e3, 1e-9);
+  EXPECT_TRUE(rise.rising(20 * mm));
+  // A triangle, 10 - |x - 10| kPa (x in mm), with the normal stress 40 + x kPa: the window
+  // 9.5..10.4 mm sums 9.5 + 9.6 + 9.7 + 9.8 + 9.9 + 10 + 9.9 + 9.8 + 9.7 + 9.6 = 97.5, a mean
+  // of 9.75 kPa (its neighbours give 9.73 and 9.65), at its middle point, 10.0 mm; the normal
+  // stress there averages 40 + 9.95 kPa.
+  ShearPeak tri(10);
+  for (int i = 1; i <= 150; ++i) {
+    const double x = i * 0.1;
+    tri.add(x * mm, 1e3 * (10.0 - std::abs(x - 10.0)), 1e3 * (40.0 + x));
+  }
+  EXPECT_NEAR(tri.stress(), 9.75e3, 1e-6);
+  EXPECT_NEAR(tri.at(), 10.0 * mm, 1e-12);
+  EXPECT_NEAR(tri.normalStress(), 49.95e3, 1e-6);
+  // The window ends at 10.4 mm: it still counts as rising until the travel is past
+  // 10.4 / 0.9 = 11.56 mm.
+  EXPECT_TRUE(tri.rising(11.5 * mm));
+  EXPECT_FALSE(tri.rising(11.6 * mm));
+  // A flat curve: the first window (0.1..1.0 mm) wins the tie, at 0.6 mm.
+  ShearPeak flat(10);
+  for (int i = 1; i <= 50; ++i) flat.add(i * 0.1 * mm, 7e3, 10e3);
+  EXPECT_NEAR(flat.at(), 0.6 * mm, 1e-12);
+  EXPECT_TRUE(flat.rising(1.1 * mm));
+  EXPECT_FALSE(flat.rising(5 * mm));
+  // A travel of one window that rises throughout: its only window is its peak, and it still
+  // rises (its middle, 0.6 mm, lies before 90 % of the travel, its end does not).
+  ShearPeak short_travel(10);
+  for (int i = 1; i <= 10; ++i) short_travel.add(i * 0.1 * mm, 1e3 * i, 10e3);
+  EXPECT_TRUE(short_travel.rising(1.0 * mm));
+  // A window of 0 points counts as 1.
+  ShearPeak one(0);
+  one.add(1 * mm, 3e3, 1e3);
+  one.add(2 * mm, 2e3, 1e3);
+  EXPECT_NEAR(one.stress(), 3e3, 1e-9);
+  EXPECT_NEAR(one.at(), 1 * mm, 1e-12);
 }
 
 TEST(BondStrengthFit, BracketsAndBisectsToTheTarget) {
@@ -135,6 +188,20 @@ TEST(SoilTests, DirectShearGivesCohesionOnlyWithBonds) {
   const ShearResult u = shearTest(loose, o), b = shearTest(bonded, o);
   ASSERT_EQ(u.curves.size(), 3u);
   EXPECT_EQ(u.bonds, 0u);
+  // A travel asked for is run as asked (not extended), with the broken bonds per point: none
+  // without bonds; with them, a count that only grows (a bond never mends) and ends above 0.
+  for (const ShearResult* r : {&u, &b}) {
+    for (const auto& c : r->curves) {
+      EXPECT_NEAR(c.displacement.back(), 0.02, 1.5e-4);
+      ASSERT_EQ(c.broken_bonds.size(), c.displacement.size());
+      EXPECT_TRUE(std::is_sorted(c.broken_bonds.begin(), c.broken_bonds.end()));
+      if (r == &u) {
+        EXPECT_EQ(c.broken_bonds.back(), 0u);
+      } else {
+        EXPECT_GT(c.broken_bonds.back(), 0u);
+      }
+    }
+  }
   EXPECT_GT(b.bonds, 100u);
   // Unbonded: a frictional material. Its envelope is curved (peak over normal stress 0.65,
   // 0.57, 0.42 at 10, 25, 50 kPa: the loose sample's interlocking counts for more at the

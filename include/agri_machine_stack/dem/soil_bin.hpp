@@ -35,6 +35,13 @@ struct BedInfo {
 /// (bed_builder.hpp: pourBed).
 BedInfo generateBed(Simulation& sim, const BedSpec& spec, int tilled, int pan, int wall);
 
+/// Opens the bin's start for a tool to enter: the x = 0 end wall is moved far off (its index
+/// kept), and what stays of it is a sill, a static plate of species `species` across the bin
+/// (y from 0 to `width`) from the floor to `sill_top` (m; none when `sill_top` <= 0). The sill
+/// holds the soil below the tool's reach, and what is bonded to it, from sliding out of the
+/// open end. Returns the sill (null for none).
+std::shared_ptr<ToolMesh> openEntry(Simulation& sim, double width, double sill_top, int species);
+
 /// Steps until the mean kinetic energy per particle drops below `ke_per_particle` (J) or
 /// `max_time` passes; returns the settling time. (Stated criterion of the issue.)
 double settle(Simulation& sim, double ke_per_particle, double max_time);

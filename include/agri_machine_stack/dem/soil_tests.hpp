@@ -82,7 +82,9 @@ struct ShearOptions {
   std::vector<double> normal_stress{10e3, 25e3, 50e3};  ///< Pa, 3 or more
   double length = 0.0;           ///< m (box side), 0: max(0.1 m, 12 mean particle diameters)
   double speed = 0.02;           ///< m/s of the upper half
-  double displacement = 0.0;     ///< m, 0: 20 % of the box side (the loose VRT soil peaks at 16 %)
+  double displacement = 0.0;     ///< m of travel, run as asked; 0: 20 % of the box side (the
+                                 ///< loose VRT soil peaks at 16 %), extended up to 45 % while
+                                 ///< the stress still rises (ShearPeak::rising)
   double consolidate_max = 0.5;  ///< s simulated to reach the normal stress, at most (a
                                  ///< warning when it is not held within 5 % by then)
 };
@@ -91,13 +93,39 @@ struct ShearCurve {
   double peak_shear_stress = 0;   ///< Pa
   double peak_normal_stress = 0;  ///< Pa, measured by the lid over the peak's millimetre
   double peak_displacement = 0;   ///< m
+  /// True when the stress falls from its peak before the travel ends: the sample failed.
+  /// False when the peak is the travel's last millimetre, so the peak is only a lower bound.
+  bool peaked = false;
   std::vector<double> displacement, shear_stress, measured_normal_stress;
+  std::vector<size_t> broken_bonds;  ///< bonds broken since the shearing began, per point
 };
 struct ShearResult {
   double cohesion = 0, friction_angle_deg = 0;
   std::vector<ShearCurve> curves;
   size_t particles = 0, bonds = 0;
 };
+/// The peak of a shear curve as its points come: the largest mean of `window` consecutive
+/// points (the first such mean wins a tie), the measured normal stress over the same points,
+/// and the displacement at their middle.
+class ShearPeak {
+ public:
+  explicit ShearPeak(size_t window) : w_(window < 1 ? 1 : window) {}
+  void add(double displacement, double shear_stress, double normal_stress);
+  bool found() const { return found_; }
+  double stress() const { return stress_; }
+  double normalStress() const { return normal_; }
+  double at() const { return at_; }
+  /// True while the peak's window ends in the last 10 % of `travel` (or none is found yet):
+  /// the stress still rises, and the sample has not failed.
+  bool rising(double travel) const { return !found_ || !(end_ < 0.9 * travel); }
+
+ private:
+  size_t w_;
+  std::vector<double> x_, tau_, sigma_;
+  bool found_ = false;
+  double stress_ = 0, normal_ = 0, at_ = 0, end_ = 0;
+};
+
 ShearResult shearTest(const SoilSpec& soil, const ShearOptions& opt,
                       const TestProgress& progress = {});
 
