@@ -26,6 +26,11 @@ void packPairData(const Particles& p, std::vector<PairPosition>& pos,
 }
 
 void Simulation::toolForces(StepStats& s) {
+  // Each particle's contact is its own (in parallel, in chunks of a fixed size); the tool's
+  // sums are then added in particle order, so they are the same on any thread count.
+  constexpr size_t kChunk = 2048;
+  const size_t n = p_.size(), chunks = (n + kChunk - 1) / kChunk;
+  tool_hits_.resize(chunks);
   for (size_t k = 0; k < tools_.size(); ++k) {
     ToolMesh& tool = *tools_[k];
     tool.force.setZero();
@@ -34,36 +39,49 @@ void Simulation::toolForces(StepStats& s) {
     for (auto& t : tool.part_torque) t.setZero();
     Vec3 lo, hi;
     tool.worldBounds(lo, hi);
-    for (size_t i = 0; i < p_.size(); ++i) {
-      if (region_.frozen_[i]) continue;  // the window holds the tools: frozen particles are far
-      const double r = p_.radius[i];
-      const Vec3 c = p_.position(i);
-      if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
-      Vec3 n, point;
-      double overlap = 0.0;
-      int part = 0;
-      Vec3& xi = tool_shear_[i * tools_.size() + k];
-      if (!tool.contact(c, r, n, overlap, point, &part)) {
-        xi.setZero();  // the contact ended: its history goes
-        continue;
+    const size_t nt = tools_.size();
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < static_cast<long>(chunks); ++c) {
+      std::vector<ToolHit>& hits = tool_hits_[static_cast<size_t>(c)];
+      hits.clear();
+      const size_t end = std::min(n, (static_cast<size_t>(c) + 1) * kChunk);
+      for (size_t i = static_cast<size_t>(c) * kChunk; i < end; ++i) {
+        if (region_.frozen_[i]) continue;  // the window holds the tools: frozen ones are far
+        const double r = p_.radius[i];
+        const Vec3 x = p_.position(i);
+        if ((x.array() < lo.array() - r).any() || (x.array() > hi.array() + r).any()) continue;
+        Vec3 nrm, point;
+        double overlap = 0.0;
+        int part = 0;
+        Vec3& xi = tool_shear_[i * nt + k];
+        if (!tool.contact(x, r, nrm, overlap, point, &part)) {
+          xi.setZero();  // the contact ended: its history goes
+          continue;
+        }
+        ContactInput in;
+        in.normal = nrm;
+        in.overlap = overlap;
+        in.r_eff = r;
+        in.m_eff = p_.mass[i];
+        const Vec3 w = p_.spin(i);
+        in.v_rel = p_.velocity(i) + w.cross(-r * nrm) - tool.velocityAt(point);
+        const PairParameters& pp = mat_.pair(p_.species[i], tool.species());
+        const ContactForce f = hertzMindlin(pp, in, dt_, xi);
+        p_.addForce(i, f.force);
+        p_.addTorque(i, (-r * nrm).cross(f.tangential));
+        p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, w));
+        hits.push_back({f.force, point, part});
       }
-      ContactInput in;
-      in.normal = n;
-      in.overlap = overlap;
-      in.r_eff = r;
-      in.m_eff = p_.mass[i];
-      const Vec3 w = p_.spin(i);
-      in.v_rel = p_.velocity(i) + w.cross(-r * n) - tool.velocityAt(point);
-      const PairParameters& pp = mat_.pair(p_.species[i], tool.species());
-      const ContactForce f = hertzMindlin(pp, in, dt_, xi);
-      p_.addForce(i, f.force);
-      p_.addTorque(i, (-r * n).cross(f.tangential));
-      p_.addTorque(i, ConstantTorqueRolling::torque(pp, f.normal_load, r, w));
-      tool.force -= f.force;
-      tool.torque += (point - tool.axis_point).cross(-f.force);
-      tool.part_force[static_cast<size_t>(part)] -= f.force;
-      tool.part_torque[static_cast<size_t>(part)] += (point - tool.axis_point).cross(-f.force);
-      ++s.contacts;
+    }
+    for (const auto& hits : tool_hits_) {
+      for (const ToolHit& h : hits) {
+        const Vec3 arm = h.point - tool.axis_point;
+        tool.force -= h.force;
+        tool.torque += arm.cross(-h.force);
+        tool.part_force[static_cast<size_t>(h.part)] -= h.force;
+        tool.part_torque[static_cast<size_t>(h.part)] += arm.cross(-h.force);
+        ++s.contacts;
+      }
     }
   }
 }

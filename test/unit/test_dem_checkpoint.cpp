@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
 
 #include "agri_machine_stack/dem/checkpoint.hpp"
+#include "agri_machine_stack/dem/soil_sample.hpp"
 #include "test_dir.hpp"
 
 using namespace agri_machine_stack::dem;
@@ -198,6 +200,60 @@ TEST(DemCheckpoint, BondsWallsAndClumpsDoNotDependOnTheThreadCount) {
   }
   for (size_t q = 0; q < a->bonds().size(); ++q)
     EXPECT_EQ(a->bonds()[q].state.normal_force, b->bonds()[q].state.normal_force) << q;
+}
+
+TEST(DemCheckpoint, ToolForcesDoNotDependOnTheThreadCount) {
+  // 6,000 spheres apart from each other (more than two of the tool pass's 2,048-particle
+  // chunks), no gravity, and a two-part plate sweeping 20 mm into them at 1 m/s, turning:
+  // the particles' forces and the tool's sums, per part too, are the same on 1 and 2 threads.
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    SimulationOptions o;
+    o.gravity = Vec3::Zero();
+    auto sim = std::make_unique<Simulation>(soilAndSteel(), o);
+    for (int k = 0; k < 10; ++k) {  // x innermost: the plate meets every chunk
+      for (int j = 0; j < 20; ++j) {
+        for (int i = 0; i < 30; ++i)
+          sim->particles().add(Vec3(0.012 * i, 0.012 * j, 0.012 * k), 0.005, 1280.0, 0);
+      }
+    }
+    std::vector<Triangle> t = quad({0, 0, 0}, {0, 0.24, 0}, {0, 0.24, 0.06}, {0, 0, 0.06}, 0);
+    for (const auto& q : quad({0, 0, 0.06}, {0, 0.24, 0.06}, {0, 0.24, 0.12}, {0, 0, 0.12}, 1))
+      t.push_back(q);
+    auto tool = std::make_shared<ToolMesh>("plate", t, 1);
+    sim->addTool(tool);
+    sim->initialise();
+    double torque = 0.0;
+    const long steps = static_cast<long>(std::ceil(0.02 / sim->dt()));  // 20 mm of travel
+    for (long step = 0; step < steps; ++step) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      const double x = -0.01 + 1.0 * sim->time();
+      pose.translation() = Vec3(x, 0, 0);
+      pose.rotate(Eigen::AngleAxisd(0.2 * sim->time(), Vec3::UnitZ()));
+      tool->setMotion(pose, Vec3(1, 0, 0), Vec3(0, 0, 0.2));
+      sim->step();
+      torque += tool->torque.z() + tool->part_force[1].x();
+    }
+    return std::make_pair(std::move(sim), std::make_pair(torque, tool));
+  };
+  auto a = run(1), b = run(2);
+  omp_set_num_threads(2);
+  const auto& ta = *a.second.second;
+  const auto& tb = *b.second.second;
+  EXPECT_GT(std::abs(ta.force.x()), 0.0);  // the plate is in contact
+  EXPECT_EQ(a.second.first, b.second.first);
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_EQ(ta.force[q], tb.force[q]);
+    EXPECT_EQ(ta.torque[q], tb.torque[q]);
+    EXPECT_EQ(ta.part_force[0][q], tb.part_force[0][q]);
+    EXPECT_EQ(ta.part_torque[1][q], tb.part_torque[1][q]);
+  }
+  const Particles &pa = a.first->particles(), &pb = b.first->particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa.x[i], pb.x[i]) << i;
+    EXPECT_EQ(pa.wy[i], pb.wy[i]) << i;
+  }
 }
 
 TEST(DemCheckpoint, SortingByCellKeepsTheRunAndItsTopology) {

@@ -273,6 +273,11 @@ class Simulation {
   bool moves_dirty_ = true;  ///< clumps, frozen flags or the order changed
   void refreshMoves();
   std::vector<Vec3> tool_shear_;  ///< [particle * tools + tool]
+  struct ToolHit {
+    Vec3 force, point;  ///< on the particle, and where it touches the tool
+    int part = 0;
+  };
+  std::vector<std::vector<ToolHit>> tool_hits_;  ///< per chunk of particles, this tool
   double dt_ = 0.0, t_ = 0.0;
   long step_ = 0;
   StepProfile profile_;
