@@ -75,12 +75,8 @@ std::shared_ptr<ToolMesh> openEntry(Simulation& sim, double width, double sill_t
       sim.moveWall(k, Vec3(-1e3, w.point.y(), w.point.z()), w.velocity);
   }
   if (!(sill_top > 0)) return nullptr;
-  auto sill = std::make_shared<ToolMesh>(
-      "entry sill", quad({0, 0, 0}, {0, width, 0}, {0, width, sill_top}, {0, 0, sill_top}),
-      species);
-  sill->setMotion(Eigen::Isometry3d::Identity(), Vec3::Zero(), Vec3::Zero());
-  sim.addTool(sill);
-  return sill;
+  return plate(sim, "entry sill",
+               quad({0, 0, 0}, {0, width, 0}, {0, width, sill_top}, {0, 0, sill_top}), species);
 }
 
 double settle(Simulation& sim, double ke, double max_time) {

@@ -51,14 +51,6 @@ struct ShearBox {
   }
 };
 
-std::shared_ptr<ToolMesh> plate(Simulation& sim, const std::string& name,
-                                const std::vector<Triangle>& t, int species) {
-  auto m = std::make_shared<ToolMesh>(name, t, species);
-  m->setMotion(Eigen::Isometry3d::Identity(), Vec3::Zero(), Vec3::Zero());
-  sim.addTool(m);
-  return m;
-}
-
 /// Replaces the pour's side walls by the box's plates; returns the moving parts.
 ShearBox buildBox(Simulation& sim, double L, double H, double dmax, double d, double gap, int steel,
                   double lid_z) {

@@ -67,6 +67,14 @@ std::vector<Triangle> quad(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
   return {{a, b, c, part}, {a, c, d, part}};
 }
 
+std::shared_ptr<ToolMesh> plate(Simulation& sim, const std::string& name,
+                                const std::vector<Triangle>& t, int species) {
+  auto m = std::make_shared<ToolMesh>(name, t, species);
+  m->setMotion(Eigen::Isometry3d::Identity(), Vec3::Zero(), Vec3::Zero());
+  sim.addTool(m);
+  return m;
+}
+
 std::pair<double, double> lineFit(const std::vector<double>& x, const std::vector<double>& y) {
   const double n = static_cast<double>(x.size());
   double sx = 0, sy = 0, sxx = 0, sxy = 0;

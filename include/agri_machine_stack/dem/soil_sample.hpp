@@ -2,6 +2,7 @@
 // bed cache and bonded, flat steel plates as meshes, a least-squares line. ROS-free.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,9 @@ size_t bondSample(Simulation& sim, const SoilSpec& soil);
 /// Two triangles a-b-c, a-c-d of one part.
 std::vector<Triangle> quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
                            int part = 0);
+/// A static tool of triangles `t` (species `species`) at rest where they are, added to `sim`.
+std::shared_ptr<ToolMesh> plate(Simulation& sim, const std::string& name,
+                                const std::vector<Triangle>& t, int species);
 /// Least-squares line y = first + second x; throws DemError for under 2 distinct x.
 std::pair<double, double> lineFit(const std::vector<double>& x, const std::vector<double>& y);
 /// progress(done, what) when progress is set.
