@@ -13,6 +13,8 @@ import math
 import os
 import sys
 
+# A strip tiller loosens its strip; a pass that keeps less of the strip's soil than this dug it out.
+STRIP_KEPT_WARN_PERCENT = 70.0
 # Chen et al. 2025 (PLANT optimum: 3 starts, 90 deg plates, 9.9 km/h, 625 r/min) and Wei et al. 2024 (VRT eq 11).
 STUDY = {
     "plant": {"straw_cleaning_rate_percent": 91.03, "equivalent_power_kw": 9.79},
@@ -227,6 +229,19 @@ def main():
                      "monitor_speed_kmh": 3.6 * v}
     else:
         fig["flatness_mm"] = s["flatness_mm"]
+        if s.get("strip_soil_kept_percent") is None:
+            fail(f"{path} gives no strip_soil_kept_percent (no tilled soil in the worked strip, or a "
+                 "summary from before the strip's soil was counted)")
+        fig["strip_soil_kept_percent"] = s["strip_soil_kept_percent"]
+        for when in ("before", "after"):
+            level = s.get(f"strip_surface_level_{when}_m")
+            if level is not None:
+                fig[f"strip_surface_level_{when}_mm"] = 1000.0 * level
+    warnings = []
+    if machine == "vrt" and fig["strip_soil_kept_percent"] < STRIP_KEPT_WARN_PERCENT:
+        warnings.append(f"only {fig['strip_soil_kept_percent']:.0f} % of the strip's tilled soil is still in the strip "
+                        f"(a strip tiller keeps it; below {STRIP_KEPT_WARN_PERCENT:.0f} % the rotor dug the strip out, "
+                        "and the cleaning rate and flatness are those of a dug-out strip)")
     for k, v in fig.items():
         if v is None or not math.isfinite(v):
             fail(f"{k} is not a finite number ({v})")
@@ -235,7 +250,8 @@ def main():
     rep = {"machine": machine, "scenario": s["scenario"], "bin_m": s["bin_m"], "n_particles": s["n_particles"],
            "n_straw": s["n_straw"], "simulated_s": s["simulated_s"], "wall_s": s["wall_s"],
            "forward_speed_mps": s["forward_speed_mps"], "rotor_rpm": s["rotor_rpm"], "tool": s["tool"],
-           "figures": fig, "study": STUDY[machine], "departures": departures(s["scenario"])}
+           "figures": fig, "study": STUDY[machine], "departures": departures(s["scenario"]),
+           "warnings": warnings}
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "report.json"), "w") as f:
         json.dump(rep, f, indent=2, allow_nan=False)
@@ -256,6 +272,11 @@ def main():
                 lines += ["", f"**Warning:** the measured boxes keep only {fig['box_soil_kept_percent']:.0f} % of "
                           "their soil: the bodies pushed it on instead of turning it into the furrows, and eq (15) "
                           "here is the share of the crumbs left on the furrow floor, not a burial of turned slices."]
+    if machine == "vrt":
+        lines.append(f"| tilled soil of the strip still in it, % | {fig['strip_soil_kept_percent']:.1f} | |")
+        if "strip_surface_level_before_mm" in fig and "strip_surface_level_after_mm" in fig:
+            lines.append(f"| mean surface level of the strip, before / after, mm | "
+                         f"{fig['strip_surface_level_before_mm']:.1f} / {fig['strip_surface_level_after_mm']:.1f} | |")
     if machine == "cult":
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "
@@ -273,6 +294,9 @@ def main():
         lines += ["", "![knife force](knife_force.png)"]
     if "seeding" in fig:
         lines += seeding_lines(fig)
+    for w in warnings:
+        lines += ["", f"**Warning:** {w}."]
+        print(f"[{machine}] warning: {w}", file=sys.stderr)
     lines += ["", rep["departures"], ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))

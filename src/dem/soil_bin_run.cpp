@@ -76,7 +76,7 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"tool",
        {"urdf", "rotor", "plough", "radius", "blades", "blade_height", "blade_thickness",
         "blade_width", "rpm", "speed", "depth", "start_x", "y"}},
-      {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry"}},
+      {"run", {"distance", "land_s", "strip_width", "box_length", "open_entry", "entry_length"}},
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
       {"output",
        {"dir", "bed_cache", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s",
@@ -105,20 +105,6 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
 /// VRT eq (8) in mm over the transverse lines (0 without any).
 double flatnessMm(const std::vector<std::vector<double>>& profiles) {
   return profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(profiles);
-}
-
-/// Every straw as the segment between its end spheres' centres (for plots before/after).
-void writeStraw(const Simulation& sim, const std::string& path) {
-  std::ofstream f(path);
-  f << "straw,x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,mass_kg\n";
-  const auto& p = sim.particles();
-  for (size_t k = 0; k < sim.clumps().size(); ++k) {
-    const auto& c = sim.clumps()[k];
-    if (c.members.empty()) continue;
-    const uint32_t a = c.members.front(), b = c.members.back();
-    f << k << "," << p.x[a] << "," << p.y[a] << "," << p.z[a] << "," << p.x[b] << "," << p.y[b]
-      << "," << p.z[b] << "," << c.mass << "\n";
-  }
 }
 
 SoilBinConfig readSoilBinConfig(const std::string& file) {
@@ -211,6 +197,13 @@ SoilBinConfig readSoilBinConfig(const std::string& file) {
   c.box_length = positive(run, "box_length", c.box_length, file, "run",
                           run && run["box_length"] ? bed.length : 1e9);
   c.land_s = num(run, "land_s", c.land_s, file, "run");
+  c.entry_length = num(run, "entry_length", c.entry_length, file, "run");
+  if (!(c.entry_length >= 0) || !(c.entry_length < bed.length)) {
+    std::ostringstream m;
+    m << file << ": run.entry_length must be >= 0 m and shorter than the " << bed.length
+      << " m bin, not " << c.entry_length;
+    throw DemError(m.str());
+  }
   c.open_entry = num(run, "open_entry", 1.0, file, "run") != 0.0;
   if (!(c.distance > 0)) throw DemError(file + ": run.distance must be > 0 m");
   if (!(c.land_s >= 0)) throw DemError(file + ": run.land_s must be >= 0 s");
@@ -417,6 +410,9 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
   }
   straw_before_ = strawNow();
   tracer_before_ = tracerMassInBoxes();
+  strip_ = StripSoil(p, {tilled_}, {wx.first, wx.second, sy.first, sy.second, -1.0, 10.0},
+                     {0.0, bed.length, sy.first, sy.second, -1.0, 10.0});
+  strip_level_before_ = meanLevel(before_, wx.first, wx.second, sy.first, sy.second);
   surface_straw_before_ = surfaceStrawMass(before_);
   rotor_.z_bottom = mean_surface_ - cfg_.depth;
   sim.addTool(rotor_.mesh);
@@ -436,7 +432,7 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
 }
 
 std::pair<double, double> SoilBinRun::workedX() const {
-  return {std::max(0.0, rotor_.x0 + rotor_.radius),
+  return {std::max(cfg_.entry_length, rotor_.x0 + rotor_.radius),
           std::min(cfg_.bed.length, rotor_.x0 + cfg_.distance - rotor_.back())};
 }
 
@@ -583,110 +579,13 @@ SoilBinResults SoilBinRun::measure() const {
     if (std::cbrt(6.0 * volume[cl[i]] / M_PI) < 0.025) fine += p.mass[i];
   }
   if (all > 0) r.worked_breakage_percent = 100.0 * fine / all;
+  r.strip_kept_percent = strip_.keptPercent(p);
+  r.strip_level_after = meanLevel(r.surface, wx.first, wx.second, sy.first, sy.second);
   if (surface_straw_before_ > 0) {
     r.straw_burial_percent =
         quality::strawBurialRate(surface_straw_before_, surfaceStrawMass(r.surface));
   }
   return r;
-}
-
-nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
-  nlohmann::json j;
-  j["scenario"] = cfg_.file;
-  j["n_particles"] = sim_->particles().size();
-  j["n_straw"] = n_straw_;
-  j["tool"] = rotor_.source;
-  j["dt"] = sim_->dt();
-  j["simulated_s"] = sim_->time();
-  j["pass_s"] = sim_->time() - t_pass0_;
-  j["settle_s"] = settle_time_;
-  j["porosity_tilled"] = bed_.tilled.reached;
-  j["porosity_pan"] =
-      cfg_.bed.pan_depth > 0 ? nlohmann::json(bed_.pan.reached) : nlohmann::json(nullptr);
-  j["porosity_tilled_poured"] = bed_.tilled.poured;
-  j["porosity_pan_poured"] =
-      cfg_.bed.pan_depth > 0 ? nlohmann::json(bed_.pan.poured) : nlohmann::json(nullptr);
-  j["bed_order_q6"] = q6_;
-  j["bed_from_cache"] = bed_from_cache_;
-  j["bed_cache_file"] = bed_file_.empty() ? nlohmann::json(nullptr) : nlohmann::json(bed_file_);
-  j["flatness_before_mm"] = flatness_before_mm_;
-  j["flatness_mm"] = r.flatness_mm;
-  j["flatness_lines"] = r.flatness_lines;
-  j["straw_cleaning_rate_percent"] =
-      r.cleaning_percent ? nlohmann::json(*r.cleaning_percent) : nlohmann::json(nullptr);
-  j["straw_burial_rate_percent"] =
-      r.straw_burial_percent ? nlohmann::json(*r.straw_burial_percent) : nlohmann::json(nullptr);
-  j["surface_straw_before_kg"] = surface_straw_before_;
-  j["bonds"] = n_bonds_;
-  j["bonds_broken"] = sim_->topology().brokenBonds();
-  j["worked_soil_breakage_rate_percent"] = r.worked_breakage_percent
-                                               ? nlohmann::json(*r.worked_breakage_percent)
-                                               : nlohmann::json(nullptr);
-  j["active_region"] = cfg_.window.enabled;
-  j["clods"] = r.clod_d.size();
-  j["lost_particles"] = sim_->lostParticles().count();
-  j["lost_mass_kg"] = sim_->lostParticles().mass();
-  j["soil_breakage_rate_percent"] =
-      r.clod_d.empty() ? 0.0 : quality::soilBreakageRate(r.clod_d, r.clod_m);
-  j["surface_soil_burial_rate_percent_per_box"] = r.burial;
-  j["box_tilled_soil_before_kg_per_box"] = tracer_before_;
-  j["box_tilled_soil_kept_percent_per_box"] = r.box_soil_kept;
-  j["bin_m"] = {cfg_.bed.length, cfg_.bed.width, cfg_.bed.tilled_depth + cfg_.bed.pan_depth};
-  const auto wx = workedX();
-  const auto sy = stripY();
-  j["worked_x_m"] = {wx.first, wx.second};
-  j["strip_y_m"] = {sy.first, sy.second};
-  return j;
-}
-
-void writeHeightmapCsv(const Heightmap& h, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw DemError(path + ": cannot write");
-  f << "# surface height (m) as a profilometer sees it: where a vertical probe through the cell's "
-       "centre first meets a "
-       "soil particle (ray-sphere), soil in flight (after the pass: faster than "
-       "output.surface_max_speed) left out; a "
-       "probe that meets none stops on the floor (0)\n";
-  f << "x_m,y_m,z_m\n";
-  for (int j = 0; j < h.ny; ++j) {
-    for (int i = 0; i < h.nx; ++i) {
-      const size_t c = static_cast<size_t>(j) * h.nx + i;
-      f << h.x0 + (i + 0.5) * h.cell << "," << h.y0 + (j + 0.5) * h.cell << ",";
-      if (h.valid[c]) f << h.height[c];
-      f << "\n";
-    }
-  }
-}
-
-void SoilBinRun::writeBefore(const std::string& dir) const {
-  writeHeightmapCsv(before_, dir + "/heightmap_before.csv");
-  writeStraw(*sim_, dir + "/straw_before.csv");
-}
-
-void SoilBinRun::writeAfter(const SoilBinResults& r, const std::string& dir) const {
-  writeHeightmapCsv(r.surface, dir + "/heightmap_after.csv");
-  writeStraw(*sim_, dir + "/straw_after.csv");
-  std::ofstream bcsv(dir + "/straw_boxes.csv");
-  bcsv << "box,x0_m,x1_m,straw_before,straw_after,cleaning_rate_percent\n";
-  for (size_t k = 0; k < boxes_.size(); ++k) {
-    const double eta =
-        straw_before_[k] > 0 ? 100.0 * (1 - r.straw_after[k] / straw_before_[k]) : 0.0;
-    bcsv << k << "," << boxes_[k].x0 << "," << boxes_[k].x1 << "," << straw_before_[k] << ","
-         << r.straw_after[k] << "," << eta << "\n";
-  }
-  std::ofstream tracer_csv(dir + "/tracer_boxes.csv");
-  tracer_csv.precision(12);  // masses of a few grams: eq (15) recomputed from them agrees to 1e-9
-  tracer_csv << "box,x0_m,x1_m,layer,mass_top_third_kg,mass_middle_third_kg,mass_bottom_third_kg\n";
-  for (size_t b = 0; b < boxes_.size(); ++b) {
-    for (int l = 0; l < 3; ++l) {
-      const auto& m = r.tracer_mass[b][l];
-      tracer_csv << b << "," << boxes_[b].x0 << "," << boxes_[b].x1 << "," << l << "," << m[0]
-                 << "," << m[1] << "," << m[2] << "\n";
-    }
-  }
-  std::ofstream ccsv(dir + "/clods.csv");
-  ccsv << "diameter_m,mass_kg\n";
-  for (size_t k = 0; k < r.clod_d.size(); ++k) ccsv << r.clod_d[k] << "," << r.clod_m[k] << "\n";
 }
 
 }  // namespace dem

@@ -4,6 +4,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -286,6 +287,15 @@ void DemSoilNode::onTick(const ros::WallTimerEvent&) {
   const double t_next = (clock_ns_ + step_ns_) * 1e-9;
   if (phase_ == Phase::kPass) {
     if (!sampleRotor()) {
+      if (!tracker_->sawRotor() && !tracker_->follower().ready() &&
+          secondsSince(std::max(waiting_since_, last_nudge_)) > 1.0) {
+        // Before the first sample nothing depends on the clock. A transform sent once at this
+        // clock before tf or robot_state_publisher listened (a slow start) is not sent again
+        // until the clock moves: move it one step.
+        clock_ns_ += step_ns_;
+        last_nudge_ = std::chrono::steady_clock::now();
+        publishClock();
+      }
       if (secondsSince(last_clock_sent_) > 0.2) publishClock();  // for nodes that started late
       if (secondsSince(waiting_since_) > tf_timeout_) {
         char why[500];

@@ -36,6 +36,9 @@ class BadInput(Base):
             ("vtk_frames: 2", "vtk_frames: 2.5", ["output.vtk_frames = 2.5", "whole number"]),
             ("seed: 3", "seed: -1", ["scenario.seed = -1", "whole number"]),
             ("box_length: 0.05", "box_length: .nan", ["run.box_length", "finite"]),
+            ("box_length: 0.05", "box_length: 0.05, entry_length: -0.01",
+             ["run.entry_length must be >= 0 m and shorter than the 0.16 m bin, not -0.01"]),
+            ("box_length: 0.05", "box_length: 0.05, entry_length: 0.2", ["run.entry_length", "not 0.2"]),
         ]
         for a, b, needles in cases:
             with self.subTest(b):

@@ -404,6 +404,49 @@ class ScenarioReport(Base):
         self.assertIn("| tilled soil left in the measured boxes, % of before | 7.5 |", md)
         self.assertIn("keep only 8 % of their soil", md)
 
+    def test_vrt_strip_kept_and_the_dug_out_warning(self):
+        d = os.path.join(self.tmp, "vrt")
+        os.makedirs(d)
+        scen = self.path("vrt.yaml", "# VRT test bin\n# Departures from the study: one rotor.\nmaterials: m.yaml\n")
+        summary = {"scenario": scen, "bin_m": [0.82, 0.45, 0.2], "n_particles": 5000, "n_straw": 20,
+                   "simulated_s": 0.8, "wall_s": 60.0, "forward_speed_mps": 1.09, "rotor_rpm": 281.5,
+                   "tool": "vrt.urdf rotor_1", "straw_cleaning_rate_percent": 80.0, "flatness_mm": 9.5,
+                   "strip_soil_kept_percent": 82.5, "strip_surface_level_before_m": 0.2005,
+                   "strip_surface_level_after_m": 0.2104}
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        r = self.run_report("vrt", d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(d, "report.json")) as f:
+            rep = json.load(f)
+        self.assertEqual(rep["figures"]["strip_soil_kept_percent"], 82.5)
+        self.assertAlmostEqual(rep["figures"]["strip_surface_level_before_mm"], 200.5, places=9)
+        self.assertAlmostEqual(rep["figures"]["strip_surface_level_after_mm"], 210.4, places=9)
+        self.assertEqual(rep["warnings"], [])
+        with open(os.path.join(d, "report.md")) as f:
+            md = f.read()
+        self.assertIn("| tilled soil of the strip still in it, % | 82.5 | |", md)
+        self.assertIn("| mean surface level of the strip, before / after, mm | 200.5 / 210.4 | |", md)
+        self.assertNotIn("Warning", md)
+        # A rotor that threw a third of the strip out: the report warns, on stderr too.
+        summary["strip_soil_kept_percent"] = 64.0
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        r = self.run_report("vrt", d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("only 64 % of the strip's tilled soil", r.stderr)
+        with open(os.path.join(d, "report.json")) as f:
+            self.assertEqual(len(json.load(f)["warnings"]), 1)
+        with open(os.path.join(d, "report.md")) as f:
+            self.assertIn("**Warning:** only 64 % of the strip's tilled soil is still in the strip", f.read())
+        # A summary without the strip's count is refused, naming the key.
+        del summary["strip_soil_kept_percent"]
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        r = self.run_report("vrt", d)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("strip_soil_kept_percent", r.stderr)
+
     def test_missing_outputs(self):
         r = self.run_report("plant", os.path.join(self.tmp, "nothing"))
         self.assertNotEqual(r.returncode, 0)

@@ -19,7 +19,8 @@ namespace {
 constexpr double kSpeed = 1.09, kRpm = 281.5, kDistance = 0.08, kLand = 0.02;
 
 /// The tiny scenario with its output in `name` and the test's own bed cache.
-std::string scenario(const std::string& name) {
+std::string scenario(const std::string& name, const std::string& run_extra = "",
+                     double distance = kDistance) {
   const std::string dir = agri_test::tempDir() + "/" + name;
   std::filesystem::create_directories(dir);
   const std::string file = dir + ".yaml";
@@ -31,8 +32,8 @@ std::string scenario(const std::string& name) {
       << "straw: {mass_per_area: 0.74962, lengths: [0.05], diameter: 0.008}\n"
       << "tool: {radius: 0.05, blades: 2, blade_height: 0.1, blade_width: 0.03, rpm: " << kRpm
       << ", speed: " << kSpeed << ", depth: 0.02, start_x: -0.06, y: 0.06}\n"
-      << "run: {distance: " << kDistance
-      << ", strip_width: 0.12, box_length: 0.05, land_s: " << kLand << "}\n"
+      << "run: {distance: " << distance
+      << ", strip_width: 0.12, box_length: 0.05, land_s: " << kLand << run_extra << "}\n"
       << "output: {dir: " << dir
       << ", heightmap_cell: 0.01, vtk_frames: 2, bed_cache: " << agri_test::tempDir() << "/beds}\n";
   return file;
@@ -203,4 +204,28 @@ TEST(SoilPass, AStateThatDoesNotFitIsRefusedNamingTheFile) {
   s = SoilPass::readState(a);
   s.erase("sums");
   refused([&] { pass.restore(s, "edited.json", a); }, "edited.json: not a soil pass state");
+}
+
+TEST(SoilPass, TheEntryZoneIsLeftOutOfTheWorkedLengthAndTheStripsSoilIsCounted) {
+  // The blades first reach in at x = start_x + R = -0.06 + 0.05 m, inside the open end: the
+  // worked length starts at the bin's start, or at entry_length where that is further in.
+  // A pass of 0.2 m: the blades end at x = -0.06 + 0.2 - 0.05 = 0.09 m.
+  SoilBinRun plain(loadSoilBinConfig(scenario("plain", "", 0.2)));
+  plain.prepare();
+  EXPECT_DOUBLE_EQ(plain.workedX().first, 0.0);
+  SoilBinRun entry(loadSoilBinConfig(scenario("entry", ", entry_length: 0.03", 0.2)));
+  entry.prepare();
+  EXPECT_DOUBLE_EQ(entry.workedX().first, 0.03);
+  // It ends where the blades are at the end of the pass: start_x + distance - R.
+  EXPECT_NEAR(entry.workedX().second, 0.09, 1e-12);
+  ASSERT_FALSE(entry.boxes().empty());
+  EXPECT_DOUBLE_EQ(entry.boxes().front().x0, 0.03);
+  // Before the pass all of the strip's soil is in it, and the strip's level is the surface's.
+  const nlohmann::json j = entry.summary(entry.measure());
+  EXPECT_GT(j["strip_soil_before_kg"].get<double>(), 0.0);
+  EXPECT_NEAR(j["strip_soil_kept_percent"].get<double>(), 100.0, 1e-9);
+  EXPECT_NEAR(j["strip_surface_level_after_m"].get<double>(),
+              j["strip_surface_level_before_m"].get<double>(), 1e-3);
+  // The tiny bed's surface lies near its 40 mm of soil.
+  EXPECT_NEAR(j["strip_surface_level_before_m"].get<double>(), 0.04, 0.01);
 }

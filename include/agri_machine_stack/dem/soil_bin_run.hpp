@@ -19,6 +19,7 @@
 #include "agri_machine_stack/dem/materials_yaml.hpp"
 #include "agri_machine_stack/dem/seed_placement.hpp"
 #include "agri_machine_stack/dem/soil_bin.hpp"
+#include "agri_machine_stack/dem/strip_soil.hpp"
 
 namespace agri_machine_stack {
 namespace dem {
@@ -44,6 +45,9 @@ struct SoilBinConfig {
   std::optional<Seeding> seeding;
   YAML::Node tool;
   double depth = 0.15, distance = 0.3, strip_width = 0.25, box_length = 0.1, land_s = 0.1;
+  /// The worked length (boxes, flatness lines, the strip's soil) starts this far into the bin
+  /// at least (m): the entry zone the studies leave out of their frames.
+  double entry_length = 0.0;
   bool open_entry = true;
   std::string dir = "results/dem";
   /// Folder of the bed cache (BedCache), empty: off. Default BedCache::defaultDir().
@@ -97,6 +101,9 @@ struct SoilBinResults {
   /// The tilled layer's soil left in each box after the pass, % of what it held before (a box
   /// a tool has emptied gives an eq (15) of the crumbs on its floor; null: the box held none).
   nlohmann::json box_soil_kept;
+  /// VRT: the share of the worked strip's tilled soil mass still in the strip's band after the
+  /// pass (StripSoil; none: no tilled soil in the strip), and the strip's mean surface level.
+  std::optional<double> strip_kept_percent, strip_level_after;
 };
 
 class SoilBinRun {
@@ -170,6 +177,8 @@ class SoilBinRun {
   std::vector<double> straw_before_;
   std::vector<double> tracer_before_;  ///< tilled-layer soil per box before the pass (kg)
   double surface_straw_before_ = 0.0;
+  StripSoil strip_;  ///< the worked strip's tilled soil before the pass
+  std::optional<double> strip_level_before_;
   std::vector<double> tracerMassInBoxes() const;
   /// Everything after the bed is poured (or restored from the cache): Q6, bonds, tracers,
   /// straw, the surface before, the boxes, the rotor and the open entry.

@@ -103,7 +103,7 @@ class DemSoilNode {
   double linger_until_ = 0.0, next_ckpt_ = 0.0;
   bool failed_ = false;
   std::chrono::steady_clock::time_point waiting_since_, wall0_;
-  std::chrono::steady_clock::time_point last_clock_sent_;
+  std::chrono::steady_clock::time_point last_clock_sent_, last_nudge_;
   long chunks_ = 0;
   std::vector<sensor_msgs::PointCloud2> pending_profiles_;  ///< final lines, a few per tick
   nlohmann::json resume_pass_;                              ///< the pass's state at the checkpoint

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "agri_machine_stack/dem/particles.hpp"
+#include "agri_machine_stack/dem/soil_bin.hpp"
+
+namespace agri_machine_stack {
+namespace dem {
+
+/// What a strip tiller does to its strip: it loosens the soil there, it does not dig it out.
+/// StripSoil marks the tilled soil of the worked strip before the pass, by particle id (the
+/// engine reorders its arrays), and says which share of that mass is still in the strip's
+/// band after it (VRT: strip_soil_kept_percent).
+class StripSoil {
+ public:
+  StripSoil() = default;
+  /// Marks the particles of `species` whose centres lie in `worked` now (the worked length
+  /// times the strip's width). `band` is where they count as kept afterwards: the strip's
+  /// width over the bin's length (soil pushed along the strip is still in it).
+  StripSoil(const Particles& p, const std::vector<int>& species, const Box& worked,
+            const Box& band);
+
+  double massBefore() const { return mass_before_; }
+  size_t countBefore() const { return count_before_; }
+  /// The share (%) of massBefore whose particles' centres lie in the band now. A particle no
+  /// longer in the simulation (thrown out of the domain) is not kept. None: nothing marked.
+  std::optional<double> keptPercent(const Particles& p) const;
+
+ private:
+  std::vector<char> marked_;  ///< by particle id
+  Box band_{0, 0, 0, 0, 0, 0};
+  double mass_before_ = 0.0;
+  size_t count_before_ = 0;
+};
+
+/// The mean height (m) of the valid cells of `h` whose centres lie in [x0, x1) x [y0, y1).
+/// None: no valid cell there.
+std::optional<double> meanLevel(const Heightmap& h, double x0, double x1, double y0, double y1);
+
+}  // namespace dem
+}  // namespace agri_machine_stack
