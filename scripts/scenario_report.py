@@ -24,6 +24,36 @@ STUDY = {
 }
 
 
+def plow_slices(s, path):
+    """PLOW: where each body's furrow slice went (summary's slice_* lists), and a warning for
+    each body that did not turn its slice: aside by at least half a working width towards the
+    furrow, on by less than one, its top layer ending below the slice's middle."""
+    keys = ("slice_lateral_displacement_m", "slice_forward_displacement_m", "slice_top_layer_z_m",
+            "slice_middle_z_m")
+    for k in keys + ("plough_working_width_m",):
+        if k not in s:
+            fail(f"{path} gives no {k} (a summary from before the slices were followed?)")
+    w = s["plough_working_width_m"]
+    out = {"slice_lateral_displacement_m": s[keys[0]], "slice_forward_displacement_m": s[keys[1]],
+           "warnings": []}
+    for b, (lat, fwd, top, mid) in enumerate(zip(*(s[k] for k in keys))):
+        if lat is None:
+            out["warnings"].append(f"body {b + 1}: none of its slice's soil is left in the bin")
+            continue
+        why = []
+        if lat < 0.5 * w:
+            why.append(f"it moved {1000 * lat:.0f} mm towards the furrow, under half the {1000 * w:.0f} mm "
+                       "working width")
+        if fwd >= w:
+            why.append(f"it was pushed {1000 * fwd:.0f} mm on, a working width or more")
+        if top >= mid:
+            why.append(f"its top layer lies at {1000 * top:.0f} mm, not below the slice's middle "
+                       f"({1000 * mid:.0f} mm)")
+        if why:
+            out["warnings"].append(f"body {b + 1} did not turn its slice: " + "; ".join(why))
+    return out
+
+
 def plow_fitted_burial(theta, dtheta):
     """PLOW eq (16), the fitted surface-soil burial rate (%), angles in degrees."""
     return (-133.4 + 2.92 * theta + 36.5 * dtheta - 0.012 * theta * dtheta - 0.11 * theta ** 2
@@ -207,6 +237,7 @@ def main():
         kept = [k for k in s.get("box_tilled_soil_kept_percent_per_box", []) if k is not None]
         if kept:
             fig["box_soil_kept_percent"] = sum(kept) / len(kept)
+        slices = plow_slices(s, path)
     elif machine == "cult":
         import yaml
         with open(s["scenario"]) as f:
@@ -245,6 +276,9 @@ def main():
     for k, v in fig.items():
         if v is None or not math.isfinite(v):
             fail(f"{k} is not a finite number ({v})")
+    if machine == "plow":
+        fig.update({k: slices[k] for k in ("slice_lateral_displacement_m", "slice_forward_displacement_m")})
+        warnings += slices["warnings"]
     if machine == "plant" and "seeding" in s and os.path.exists(os.path.join(dem, "pass.bag")):
         fig.update(extra)
     rep = {"machine": machine, "scenario": s["scenario"], "bin_m": s["bin_m"], "n_particles": s["n_particles"],
@@ -272,6 +306,11 @@ def main():
                 lines += ["", f"**Warning:** the measured boxes keep only {fig['box_soil_kept_percent']:.0f} % of "
                           "their soil: the bodies pushed it on instead of turning it into the furrows, and eq (15) "
                           "here is the share of the crumbs left on the furrow floor, not a burial of turned slices."]
+    if machine == "plow":
+        for b, (lat, fwd) in enumerate(zip(fig["slice_lateral_displacement_m"], fig["slice_forward_displacement_m"])):
+            if lat is not None:
+                lines.append(f"| body {b + 1}'s furrow slice: aside towards the furrow / on, mm | "
+                             f"{1000 * lat:.0f} / {1000 * fwd:.0f} | |")
     if machine == "vrt":
         lines.append(f"| tilled soil of the strip still in it, % | {fig['strip_soil_kept_percent']:.1f} | |")
         if "strip_surface_level_before_mm" in fig and "strip_surface_level_after_mm" in fig:

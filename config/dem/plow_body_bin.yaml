@@ -11,8 +11,9 @@
 # instead of 210 mm, in a 0.9 x 0.65 m bin with a
 # 75 mm tilled layer (three 25 mm tracer layers instead of 50 mm) over a 50 mm pan; no disc
 # coulter; straw the VRT study's 749.62 g/m^2 of 10 cm straws (CHOSEN: the PLOW study prints no
-# straw load); the burial boxes span the two bodies' furrows, 0.15-0.45 m across the bin (the
-# second body's slice turned into the first one's furrow).
+# straw load); the burial boxes span the two bodies' furrows, 0.175-0.475 m across the bin
+# (the second body's slice turned into the first one's furrow; tool.y is the first body's
+# share-edge heel, its share point leads 150 mm to -y).
 # Porosities CHOSEN: the PLOW study pours its bed by gravity deposition and prints none; this
 # soil pours to about 0.41 (tilled 0.42: as poured; pan 0.40: compacted).
 materials: materials_plow.yaml
@@ -21,7 +22,7 @@ bed: {length: 0.9, width: 0.65, tilled_depth: 0.075, pan_depth: 0.05, radius_min
       tilled_porosity: 0.42, pan_porosity: 0.4}
 settle: {ke_per_particle: 1.0e-8, max_time: 0.25, straw_time: 0.08}
 straw: {mass_per_area: 0.74962, lengths: [0.10], diameter: 0.01}
-tool: {plough: {theta: 12, delta_theta: 11, scale: 0.5, bodies: 2}, speed: 1.1, depth: 0.105, start_x: -0.25, y: 0.3}
+tool: {plough: {theta: 12, delta_theta: 11, scale: 0.5, bodies: 2}, speed: 1.1, depth: 0.105, start_x: -0.25, y: 0.475}
 run: {distance: 0.7, land_s: 0.1, open_entry: 1, strip_width: 0.3, box_length: 0.05}
 timestep: {rayleigh_fraction: 0.2, max_speed: 100.0, reorder_every: 1000}
 output: {dir: results/plow_body, heightmap_cell: 0.01, surface_max_speed: 0.1, vtk_frames: 2, progress_s: 10.0,

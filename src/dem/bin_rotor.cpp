@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -129,8 +130,10 @@ BinRotor makeBinRotor(const YAML::Node& tl, const std::string& file, const std::
     }
     try {
       const std::vector<Triangle> one = ploughBodyMesh(ps);
+      const auto cut = ploughCutY(ps);
       for (int b = 0; b < static_cast<int>(bodies); ++b) {
         const Vec3 shift = -b * ps.scale * Vec3(spacing, ps.working_width, 0.0);
+        r.cut_y.emplace_back(cut.first + shift.y(), cut.second + shift.y());
         for (Triangle t : one) {
           for (Vec3* v : {&t.a, &t.b, &t.c}) *v += shift;
           t.part = b;

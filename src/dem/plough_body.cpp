@@ -1,5 +1,6 @@
 #include "agri_machine_stack/dem/plough_body.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -86,15 +87,23 @@ std::vector<Triangle> ploughBodyMesh(const PloughBodySpec& s) {
       zmin = std::min(zmin, g[i][j].z());
     }
   }
+  // The study's frame to the mesh's: y mirrored, so that the slice is turned to +y (see the
+  // header); the vertex order is swapped with it, so that the winding stays the same.
+  auto bin = [zmin](const Vec3& p) { return Vec3(p.x(), -p.y(), p.z() - zmin); };
   std::vector<Triangle> t;
   for (int i = 0; i < s.guide_samples; ++i) {
     for (int j = 0; j < s.generatrix_samples; ++j) {
-      const Vec3 off(0, 0, -zmin);
-      t.push_back({g[i][j] + off, g[i + 1][j] + off, g[i + 1][j + 1] + off});
-      t.push_back({g[i][j] + off, g[i + 1][j + 1] + off, g[i][j + 1] + off});
+      t.push_back({bin(g[i][j]), bin(g[i + 1][j + 1]), bin(g[i + 1][j])});
+      t.push_back({bin(g[i][j]), bin(g[i][j + 1]), bin(g[i + 1][j + 1])});
     }
   }
   return t;
+}
+
+std::pair<double, double> ploughCutY(const PloughBodySpec& s) {
+  // The share edge: the generatrix through the guide curve's first point, mirrored as the mesh.
+  const double e0 = -ploughSurfacePoint(s, 0.0, 0.0).y(), e1 = -ploughSurfacePoint(s, 0.0, 1.0).y();
+  return {std::min(e0, e1), std::max(e0, e1)};
 }
 
 }  // namespace dem

@@ -72,6 +72,22 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
   j["strip_soil_kept_percent"] = opt(r.strip_kept_percent);
   j["strip_surface_level_before_m"] = opt(strip_level_before_);
   j["strip_surface_level_after_m"] = opt(r.strip_level_after);
+  if (!r.slices.empty()) {
+    // Lateral: towards the side the bodies turn their slices to (the furrow of the body ahead).
+    auto each = [&](auto value) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& m : r.slices)
+        a.push_back(m ? nlohmann::json(value(*m)) : nlohmann::json(nullptr));
+      return a;
+    };
+    using Moved = FurrowSlice::Moved;
+    j["slice_lateral_displacement_m"] =
+        each([&](const Moved& m) { return rotor_.turn_side * m.displacement.y(); });
+    j["slice_forward_displacement_m"] = each([](const Moved& m) { return m.displacement.x(); });
+    j["slice_top_layer_z_m"] = each([](const Moved& m) { return m.top_z; });
+    j["slice_middle_z_m"] = each([](const Moved& m) { return m.middle_z; });
+    j["plough_working_width_m"] = rotor_.cut_y.front().second - rotor_.cut_y.front().first;
+  }
   j["bin_m"] = {cfg_.bed.length, cfg_.bed.width, cfg_.bed.tilled_depth + cfg_.bed.pan_depth};
   const auto wx = workedX();
   const auto sy = stripY();

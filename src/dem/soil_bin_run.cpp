@@ -413,6 +413,14 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
   strip_ = StripSoil(p, {tilled_}, {wx.first, wx.second, sy.first, sy.second, -1.0, 10.0},
                      {0.0, bed.length, sy.first, sy.second, -1.0, 10.0});
   strip_level_before_ = meanLevel(before_, wx.first, wx.second, sy.first, sy.second);
+  // Each plough body's furrow slice: the soil over its share edge's width, from the share's
+  // depth up, along the worked length.
+  slices_.clear();
+  for (const auto& cut : rotor_.cut_y) {
+    slices_.emplace_back(p, std::vector<int>{tilled_, pan_},
+                         Box{wx.first, wx.second, rotor_.y + cut.first, rotor_.y + cut.second,
+                             mean_surface_ - cfg_.depth, 10.0});
+  }
   surface_straw_before_ = surfaceStrawMass(before_);
   rotor_.z_bottom = mean_surface_ - cfg_.depth;
   sim.addTool(rotor_.mesh);
@@ -452,7 +460,15 @@ std::vector<double> SoilBinRun::tracerMassInBoxes() const {
 }
 
 std::pair<double, double> SoilBinRun::stripY() const {
-  return {rotor_.y - 0.5 * cfg_.strip_width, rotor_.y + 0.5 * cfg_.strip_width};
+  // A plough group's strip is centred on what its bodies cut; a rotor's on its axis.
+  double c = rotor_.y;
+  if (!rotor_.cut_y.empty()) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& cut : rotor_.cut_y)
+      lo = std::min(lo, cut.first), hi = std::max(hi, cut.second);
+    c += 0.5 * (lo + hi);
+  }
+  return {c - 0.5 * cfg_.strip_width, c + 0.5 * cfg_.strip_width};
 }
 
 SeedPlacement SoilBinRun::makeSeedPlacement() {
@@ -580,6 +596,8 @@ SoilBinResults SoilBinRun::measure() const {
   }
   if (all > 0) r.worked_breakage_percent = 100.0 * fine / all;
   r.strip_kept_percent = strip_.keptPercent(p);
+  for (const auto& slice : slices_)
+    r.slices.push_back(slice.moved(p, sim_->lostParticles().flags()));
   r.strip_level_after = meanLevel(r.surface, wx.first, wx.second, sy.first, sy.second);
   if (surface_straw_before_ > 0) {
     r.straw_burial_percent =

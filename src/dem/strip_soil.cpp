@@ -30,6 +30,48 @@ std::optional<double> StripSoil::keptPercent(const Particles& p) const {
   return 100.0 * kept / mass_before_;
 }
 
+FurrowSlice::FurrowSlice(const Particles& p, const std::vector<int>& species, const Box& slice) {
+  uint32_t max_id = 0;
+  for (size_t i = 0; i < p.size(); ++i) max_id = std::max(max_id, p.id[i]);
+  marks_.assign(p.size() ? max_id + 1 : 0, Mark{});
+  double z_lo = 1e300, z_hi = -1e300;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
+    const Vec3 x = p.position(i);
+    if (!slice.contains(x)) continue;
+    marks_[p.id[i]] = {true, false, x};
+    ++count_;
+    z_lo = std::min(z_lo, x.z());
+    z_hi = std::max(z_hi, x.z());
+  }
+  const double top_from = z_hi - (z_hi - z_lo) / 3.0;
+  for (auto& m : marks_) m.top = m.in && m.at.z() >= top_from;
+}
+
+std::optional<FurrowSlice::Moved> FurrowSlice::moved(const Particles& p,
+                                                     const std::vector<uint8_t>& lost) const {
+  Moved r;
+  double mass = 0.0, top_mass = 0.0, top_z = 0.0, z = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const uint32_t id = p.id[i];
+    if (id >= marks_.size() || !marks_[id].in || (i < lost.size() && lost[i])) continue;
+    const Vec3 x = p.position(i);
+    r.displacement += p.mass[i] * (x - marks_[id].at);
+    z += p.mass[i] * x.z();
+    mass += p.mass[i];
+    if (marks_[id].top) {
+      top_z += p.mass[i] * x.z();
+      top_mass += p.mass[i];
+    }
+    ++r.particles;
+  }
+  if (r.particles == 0 || !(mass > 0) || !(top_mass > 0)) return std::nullopt;
+  r.displacement /= mass;
+  r.middle_z = z / mass;
+  r.top_z = top_z / top_mass;
+  return r;
+}
+
 std::optional<double> meanLevel(const Heightmap& h, double x0, double x1, double y0, double y1) {
   double s = 0.0;
   size_t n = 0;

@@ -299,6 +299,25 @@ class ScenarioReport(Base):
         return subprocess.run(["/usr/bin/python3", os.path.join(SRC, "scripts", "scenario_report.py"), *args],
                               capture_output=True, text=True)
 
+    def report_of(self, machine, d, summary):
+        """Writes summary.json into d, runs the report (it must succeed): (report.json, report.md, stderr)."""
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        r = self.run_report(machine, d)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(d, "report.json")) as f:
+            rep = json.load(f)
+        with open(os.path.join(d, "report.md")) as f:
+            return rep, f.read(), r.stderr
+
+    def refused_report(self, machine, d, summary, needle):
+        """Writes summary.json into d: the report must refuse it, naming `needle`."""
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        r = self.run_report(machine, d)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn(needle, r.stderr)
+
     def test_plant_equivalent_power_by_hand(self):
         d = os.path.join(self.tmp, "plant")
         os.makedirs(d)
@@ -378,7 +397,11 @@ class ScenarioReport(Base):
                    "simulated_s": 0.7, "wall_s": 20.0, "forward_speed_mps": 1.1, "rotor_rpm": 0.0,
                    "tool": "plough body", "straw_cleaning_rate_percent": None,
                    "surface_soil_burial_rate_percent_per_box": [80.0, None, 60.0], "straw_burial_rate_percent": 40.0,
-                   "box_tilled_soil_kept_percent_per_box": [90.0, 80.0, None]}
+                   "box_tilled_soil_kept_percent_per_box": [90.0, 80.0, None],
+                   # Two bodies of 150 mm working width: both turned their slices.
+                   "plough_working_width_m": 0.15, "slice_lateral_displacement_m": [0.16, 0.09],
+                   "slice_forward_displacement_m": [0.05, 0.12], "slice_top_layer_z_m": [0.03, 0.04],
+                   "slice_middle_z_m": [0.06, 0.05]}
         with open(os.path.join(d, "summary.json"), "w") as f:
             json.dump(summary, f)
         r = self.run_report("plow", d)
@@ -403,6 +426,23 @@ class ScenarioReport(Base):
             md = f.read()
         self.assertIn("| tilled soil left in the measured boxes, % of before | 7.5 |", md)
         self.assertIn("keep only 8 % of their soil", md)
+        self.assertIn("| body 1's furrow slice: aside towards the furrow / on, mm | 160 / 50 | |", md)
+        self.assertNotIn("did not turn its slice", md)
+        # A body that pushes its slice on (and one whose top layer stays on top) is named; each
+        # criterion that fails is said, with the value and the bound (half of 150 mm = 75 mm).
+        summary.update({"slice_lateral_displacement_m": [-0.02, 0.08], "slice_forward_displacement_m": [0.31, 0.02],
+                        "slice_top_layer_z_m": [0.03, 0.07]})
+        rep, _, err = self.report_of("plow", d, summary)
+        self.assertEqual(rep["figures"]["slice_lateral_displacement_m"], [-0.02, 0.08])
+        self.assertEqual(rep["figures"]["slice_forward_displacement_m"], [0.31, 0.02])
+        self.assertEqual(len([w for w in rep["warnings"] if "did not turn its slice" in w]), 2)
+        self.assertIn("body 1 did not turn its slice: it moved -20 mm towards the furrow, under half the 150 mm "
+                      "working width; it was pushed 310 mm on", rep["warnings"][0])
+        self.assertIn("body 2 did not turn its slice: its top layer lies at 70 mm, not below the slice's middle "
+                      "(50 mm)", rep["warnings"][1])
+        self.assertIn("did not turn its slice", err)
+        del summary["slice_middle_z_m"]
+        self.refused_report("plow", d, summary, "slice_middle_z_m")
 
     def test_vrt_strip_kept_and_the_dug_out_warning(self):
         d = os.path.join(self.tmp, "vrt")
@@ -413,39 +453,23 @@ class ScenarioReport(Base):
                    "tool": "vrt.urdf rotor_1", "straw_cleaning_rate_percent": 80.0, "flatness_mm": 9.5,
                    "strip_soil_kept_percent": 82.5, "strip_surface_level_before_m": 0.2005,
                    "strip_surface_level_after_m": 0.2104}
-        with open(os.path.join(d, "summary.json"), "w") as f:
-            json.dump(summary, f)
-        r = self.run_report("vrt", d)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        with open(os.path.join(d, "report.json")) as f:
-            rep = json.load(f)
+        rep, md, _ = self.report_of("vrt", d, summary)
         self.assertEqual(rep["figures"]["strip_soil_kept_percent"], 82.5)
         self.assertAlmostEqual(rep["figures"]["strip_surface_level_before_mm"], 200.5, places=9)
         self.assertAlmostEqual(rep["figures"]["strip_surface_level_after_mm"], 210.4, places=9)
         self.assertEqual(rep["warnings"], [])
-        with open(os.path.join(d, "report.md")) as f:
-            md = f.read()
         self.assertIn("| tilled soil of the strip still in it, % | 82.5 | |", md)
         self.assertIn("| mean surface level of the strip, before / after, mm | 200.5 / 210.4 | |", md)
         self.assertNotIn("Warning", md)
         # A rotor that threw a third of the strip out: the report warns, on stderr too.
         summary["strip_soil_kept_percent"] = 64.0
-        with open(os.path.join(d, "summary.json"), "w") as f:
-            json.dump(summary, f)
-        r = self.run_report("vrt", d)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("only 64 % of the strip's tilled soil", r.stderr)
-        with open(os.path.join(d, "report.json")) as f:
-            self.assertEqual(len(json.load(f)["warnings"]), 1)
-        with open(os.path.join(d, "report.md")) as f:
-            self.assertIn("**Warning:** only 64 % of the strip's tilled soil is still in the strip", f.read())
+        rep, md, err = self.report_of("vrt", d, summary)
+        self.assertIn("only 64 % of the strip's tilled soil", err)
+        self.assertEqual(len(rep["warnings"]), 1)
+        self.assertIn("**Warning:** only 64 % of the strip's tilled soil is still in the strip", md)
         # A summary without the strip's count is refused, naming the key.
         del summary["strip_soil_kept_percent"]
-        with open(os.path.join(d, "summary.json"), "w") as f:
-            json.dump(summary, f)
-        r = self.run_report("vrt", d)
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("strip_soil_kept_percent", r.stderr)
+        self.refused_report("vrt", d, summary, "strip_soil_kept_percent")
 
     def test_missing_outputs(self):
         r = self.run_report("plant", os.path.join(self.tmp, "nothing"))

@@ -74,17 +74,55 @@ TEST(PloughBody, MeshAndScale) {
   s.scale = 0.5;
   const auto t = ploughBodyMesh(s);
   EXPECT_EQ(t.size(), 2u * 24 * 8);
-  double zmin = 1e9, zmax = -1e9, ymax = -1e9;
+  double zmin = 1e9, zmax = -1e9, ymin = 1e9;
   for (const auto& tr : t) {
     for (const Vec3* v : {&tr.a, &tr.b, &tr.c}) {
       zmin = std::min(zmin, v->z());
       zmax = std::max(zmax, v->z());
-      ymax = std::max(ymax, v->y());
+      ymin = std::min(ymin, v->y());
     }
   }
   EXPECT_NEAR(zmin, 0.0, 1e-12);                    // the share point on z = 0
   EXPECT_GT(zmax, 0.5 * 0.54 * std::cos(rad(12)));  // the top of the body, half scale
-  EXPECT_GT(ymax, 0.5 * 0.2355);
+  EXPECT_LT(ymin, -0.5 * 0.2355);                   // the study's y, mirrored
+}
+
+TEST(PloughBody, TheShareLeadsOnTheLandSideAndTheSliceGoesToTheFurrowSide) {
+  // A plough's share point leads, on the land side; the soil it cuts slides along the share
+  // and up the mouldboard towards the other side, where it is turned over. The mesh turns its
+  // slice to +y (the side of a plough group's body ahead), so its share point must lead at -y.
+  PloughBodySpec s;
+  s.scale = 0.5;
+  const auto t = ploughBodyMesh(s);
+  Vec3 nose(0, 0, 1e9);
+  const Triangle* low = nullptr;
+  double low_z = 1e9;
+  for (const auto& tr : t) {
+    for (const Vec3* v : {&tr.a, &tr.b, &tr.c}) {
+      if (v->z() < nose.z()) nose = *v;
+    }
+    const double zc = (tr.a.z() + tr.b.z() + tr.c.z()) / 3.0;
+    if (zc < low_z) low_z = zc, low = &tr;
+  }
+  // The share edge spans one working width (150 mm at half scale) at 45 deg to the travel:
+  // the share point is its end that leads, 150 mm to -y of the other.
+  const auto cut = ploughCutY(s);
+  EXPECT_NEAR(cut.first, -0.15, 1e-9);
+  EXPECT_NEAR(cut.second, 0.0, 1e-9);
+  EXPECT_NEAR(nose.y(), -0.15, 1e-9);
+  // It leads: 150 mm ahead of the edge's other end, which stands at x = 0, y = 0.
+  EXPECT_NEAR(nose.x(), 0.15, 0.005);
+  const Vec3 heel = t.front().a;  // the guide curve's first point (k = 0, v = 0)
+  EXPECT_NEAR(heel.x(), 0.0, 1e-12);
+  EXPECT_NEAR(heel.y(), 0.0, 1e-12);
+  // Soil meeting the share moves at -x relative to the body: along the share's plane it
+  // slides to +y, and up.
+  ASSERT_NE(low, nullptr);
+  const Vec3 n = (low->b - low->a).cross(low->c - low->a).normalized();
+  const Vec3 d(-1, 0, 0);
+  const Vec3 slide = d - d.dot(n) * n;
+  EXPECT_GT(slide.y(), 0.1);
+  EXPECT_GT(slide.z(), 0.1);
 }
 
 TEST(PloughBody, OutOfRangeAngles) {

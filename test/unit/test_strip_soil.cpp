@@ -69,3 +69,48 @@ TEST(StripSoil, MeanLevelOverTheCellsWhoseCentresLieInTheRange) {
   EXPECT_FALSE(meanLevel(h, 0.1, 0.2, 0.1, 0.2).has_value());  // only the empty cell
   EXPECT_FALSE(meanLevel(h, 1.0, 2.0, 0.0, 0.2).has_value());  // outside the map
 }
+
+TEST(FurrowSlice, MeanDisplacementAndWhereTheTopLayerEndsUp) {
+  // A slice of four particles over y in [0.3, 0.45), z from 0.02 up: heights 0.03 to 0.09, so
+  // its top third (of 0.03-0.09: z >= 0.07) holds the two upper ones.
+  Particles p;
+  p.add({0.20, 0.35, 0.03}, 0.005, kDensity, kTilled);  // 0
+  p.add({0.25, 0.40, 0.05}, 0.005, kDensity, kTilled);  // 1
+  p.add({0.30, 0.36, 0.08}, 0.004, kDensity, kTilled);  // 2: top third
+  p.add({0.35, 0.42, 0.09}, 0.006, kDensity, kTilled);  // 3: top third
+  p.add({0.30, 0.20, 0.05}, 0.005, kDensity, kTilled);  // beside the slice
+  p.add({0.30, 0.40, 0.08}, 0.005, kDensity, kPan);     // another species
+  const FurrowSlice s(p, {kTilled}, {0.1, 0.6, 0.3, 0.45, 0.02, 10.0});
+  EXPECT_EQ(s.countBefore(), 4u);
+  // Turned over into the furrow at +y: the top particles go to the bottom, 0.2 m aside, and
+  // the slice moves 0.05 m on.
+  p.y[0] += 0.20, p.z[0] = 0.09;
+  p.y[1] += 0.20, p.z[1] = 0.07;
+  p.y[2] += 0.20, p.z[2] = 0.04;
+  p.y[3] += 0.20, p.z[3] = 0.02;
+  for (int i = 0; i < 4; ++i) p.x[i] += 0.05;
+  p.y[4] = 0.0;  // not in the slice: never counted
+  const auto m = s.moved(p);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->particles, 4u);
+  EXPECT_NEAR(m->displacement.x(), 0.05, 1e-12);
+  EXPECT_NEAR(m->displacement.y(), 0.20, 1e-12);
+  const double m5 = massOf(0.005), m4 = massOf(0.004), m6 = massOf(0.006);
+  const double dz =
+      (m5 * (0.09 - 0.03) + m5 * (0.07 - 0.05) + m4 * (0.04 - 0.08) + m6 * (0.02 - 0.09)) /
+      (2 * m5 + m4 + m6);
+  EXPECT_NEAR(m->displacement.z(), dz, 1e-12);
+  EXPECT_NEAR(m->top_z, (m4 * 0.04 + m6 * 0.02) / (m4 + m6), 1e-12);
+  EXPECT_NEAR(m->middle_z, (m5 * 0.09 + m5 * 0.07 + m4 * 0.04 + m6 * 0.02) / (2 * m5 + m4 + m6),
+              1e-12);
+  EXPECT_LT(m->top_z, m->middle_z);  // turned: the top layer lies under the slice's middle
+  // A particle thrown out of the domain is parked far away (LostParticles): it is not counted.
+  p.x[1] = p.y[1] = -1000.0;
+  const auto without = s.moved(p, {0, 1, 0, 0, 0, 0});
+  ASSERT_TRUE(without.has_value());
+  EXPECT_EQ(without->particles, 3u);
+  EXPECT_NEAR(without->displacement.y(), 0.20, 1e-12);
+  EXPECT_NEAR(without->middle_z, (m5 * 0.09 + m4 * 0.04 + m6 * 0.02) / (m5 + m4 + m6), 1e-12);
+  // Nothing in the box: no answer.
+  EXPECT_FALSE(FurrowSlice(p, {kTilled}, {2, 3, 2, 3, 0, 1}).moved(p).has_value());
+}

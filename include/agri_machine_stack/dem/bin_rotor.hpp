@@ -7,6 +7,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "agri_machine_stack/dem/simulation.hpp"
 
@@ -22,7 +24,11 @@ struct BinRotor {
   double back() const { return reach_back >= 0 ? reach_back : radius; }
   double bottom = 0.0;  ///< lowest mesh point in the rotor frame's vertical (m)
   double omega = 0.0, speed = 0.0, x0 = 0.0, y = 0.0, z_bottom = 0.0;
-  std::string source;         ///< where the blades came from, for the summary
+  std::string source;  ///< where the blades came from, for the summary
+  /// A plough group, body by body: the y range its share edge cuts (rotor frame, m), and the
+  /// side its slices are turned to (+1: +y, the side of the body ahead). Empty: not a plough.
+  std::vector<std::pair<double, double>> cut_y;
+  double turn_side = 1.0;
   double lift_after = 1e300;  ///< s into the pass: from then on the rotor stands lifted 1 m clear
   /// Pose and twist at time t of the pass: the axis at (x0 + speed t, y), the blades'
   /// lowest point at z_bottom, turned omega t about the axis.

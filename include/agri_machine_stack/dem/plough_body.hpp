@@ -9,10 +9,20 @@
 // the guide curve, theta1 at the share (z = 0) and theta3 = theta1 - dtheta at the top
 // (z = H2), falling with z^2: theta_x(z) = theta1 - z^2 / (2a) with a = H2^2 / (2 dtheta).
 // The generatrices run from the guide curve (v = 0) to v = width / cos theta1, so that the
-// share edge spans the working width across the travel. Frame: x forward (the share point
-// leads), y to the side the furrow slice is turned to, z up, the share's lowest point at z = 0.
+// share edge spans the working width across the travel.
+//
+// Frames. ploughSurfacePoint gives r(u, v) as the study prints it, with u along +y. In that
+// frame the share point (the share edge's far, lowest end) leads at +y and the working face
+// looks to -y: soil that meets the share slides along it towards -y and up, so the body turns
+// its slice to -y. The mesh (ploughBodyMesh) mirrors y: x forward (the share point leads), y
+// to the side the slice is turned to, z up, the share point at z = 0. The share point then
+// leads on the land side (-y), and the body turns its slice into the furrow at +y, where a
+// plough group's body ahead has worked (bin_rotor.cpp stands each further body one working
+// width to -y). Before 2026-12-20 the mesh kept the study's y: every body turned its slice to
+// -y, onto the strip of the body behind it, and the bodies pushed the soil on.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "agri_machine_stack/dem/tool_mesh.hpp"
@@ -39,8 +49,11 @@ double ploughElementAngle(const PloughBodySpec& s, double z);
 /// The surface point r(u, v): guide parameter k in [0, 1] (share start to D), v in [0, 1] of
 /// the generatrix length. Scaled.
 Vec3 ploughSurfacePoint(const PloughBodySpec& s, double k, double v);
-/// The mesh: two triangles per grid cell. Throws DemError for angles outside eq (7) and the
-/// Delta-theta range, or a generatrix that does not exist (cos theta_x > cos theta).
+/// The y range (mesh frame, scaled) the share edge cuts: [-working width, 0].
+std::pair<double, double> ploughCutY(const PloughBodySpec& s);
+/// The mesh, in the mirrored frame above: two triangles per grid cell. Throws DemError for angles
+/// outside eq (7) and the Delta-theta range, or a generatrix that does not exist (cos theta_x > cos
+/// theta).
 std::vector<Triangle> ploughBodyMesh(const PloughBodySpec& s);
 
 }  // namespace dem

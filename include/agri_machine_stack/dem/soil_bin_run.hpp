@@ -104,6 +104,8 @@ struct SoilBinResults {
   /// VRT: the share of the worked strip's tilled soil mass still in the strip's band after the
   /// pass (StripSoil; none: no tilled soil in the strip), and the strip's mean surface level.
   std::optional<double> strip_kept_percent, strip_level_after;
+  /// PLOW, body by body: where its furrow slice went (FurrowSlice; none: no soil left).
+  std::vector<std::optional<FurrowSlice::Moved>> slices;
 };
 
 class SoilBinRun {
@@ -132,7 +134,8 @@ class SoilBinRun {
   const std::vector<Box>& boxes() const { return boxes_; }
   const std::vector<double>& strawBefore() const { return straw_before_; }
   /// x range of the worked length (from where the blades first reach in to where they are
-  /// at the end of the pass) and y range of the strip.
+  /// at the end of the pass) and y range of the strip: strip_width wide, centred on the rotor's
+  /// axis, or for a plough group on what its bodies cut.
   std::pair<double, double> workedX() const;
   std::pair<double, double> stripY() const;
 
@@ -177,7 +180,8 @@ class SoilBinRun {
   std::vector<double> straw_before_;
   std::vector<double> tracer_before_;  ///< tilled-layer soil per box before the pass (kg)
   double surface_straw_before_ = 0.0;
-  StripSoil strip_;  ///< the worked strip's tilled soil before the pass
+  StripSoil strip_;                  ///< the worked strip's tilled soil before the pass
+  std::vector<FurrowSlice> slices_;  ///< a plough group's slices, body by body
   std::optional<double> strip_level_before_;
   std::vector<double> tracerMassInBoxes() const;
   /// Everything after the bed is poured (or restored from the cache): Q6, bonds, tracers,

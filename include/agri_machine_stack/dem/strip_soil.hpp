@@ -36,6 +36,35 @@ class StripSoil {
   size_t count_before_ = 0;
 };
 
+/// A plough body's furrow slice followed particle by particle (PLOW: a body turns its slice
+/// over into the furrow beside it; one that pushes it on bulldozes). Marks the particles of
+/// `species` whose centres lie in `slice` now, by id, with their positions and whether they
+/// lie in the slice's top third (of its marked particles' height range).
+class FurrowSlice {
+ public:
+  FurrowSlice(const Particles& p, const std::vector<int>& species, const Box& slice);
+
+  struct Moved {
+    Vec3 displacement = Vec3::Zero();  ///< mass-weighted mean displacement (m)
+    double top_z = 0.0;                ///< mean height of the slice's top third (as marked) now (m)
+    double middle_z = 0.0;             ///< mean height of the whole slice now: its middle (m)
+    size_t particles = 0;              ///< marked particles still in the simulation
+  };
+  size_t countBefore() const { return count_; }
+  /// Where the slice's particles still in the bin are now: `lost` (by particle index, as
+  /// LostParticles::flags; empty: none lost) flags those parked outside it. None: none marked
+  /// or left.
+  std::optional<Moved> moved(const Particles& p, const std::vector<uint8_t>& lost = {}) const;
+
+ private:
+  struct Mark {
+    bool in = false, top = false;
+    Vec3 at = Vec3::Zero();
+  };
+  std::vector<Mark> marks_;  ///< by particle id
+  size_t count_ = 0;
+};
+
 /// The mean height (m) of the valid cells of `h` whose centres lie in [x0, x1) x [y0, y1).
 /// None: no valid cell there.
 std::optional<double> meanLevel(const Heightmap& h, double x0, double x1, double y0, double y1);

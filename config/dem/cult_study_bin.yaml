@@ -1,0 +1,21 @@
+# CULT powered cultivator rotor at the study's depth (Lü et al. 2017): 4 discs x 4 knives
+# (urdf/cult.urdf rotor_cult, R = 0.227 m) 180 mm deep at 275 r/min and 0.75 m/s, in a bonded
+# bed 230 mm deep. Keys, units and defaults as in vrt_soil_bin.yaml; the materials file's
+# `bonds` bond the settled bed's touching pairs. Report: scripts/scenario_report.py cult.
+# Departures from the study, for a run of about 45 minutes on 2 cores: bin 0.75 x 0.6 m
+# (200 mm tilled over a 30 mm pan); the soil is the PLOW study's clay (the spec gives no CULT
+# DEM soil), bonded as materials_cult.yaml says (strengths calibrated by a virtual direct
+# shear test to the heavy clay's shear strength [sigma] = 166 kPa); the knives are the URDF's
+# straight 70 x 10 x 20 mm chisels whose edge ends at R (the 150 deg bend is not modelled); a
+# fixed time step of 30 us, under half the bonded soil's stable step (docs/dem_engine.md,
+# "Bonds"). Porosities CHOSEN as in cult_rotor_bin.yaml: the PLOW clay pours to about 0.41.
+materials: materials_cult.yaml
+seed: 1
+bed: {length: 0.75, width: 0.6, tilled_depth: 0.2, pan_depth: 0.03, radius_min: 0.0045, radius_max: 0.0055,
+      tilled_porosity: 0.42, pan_porosity: 0.4}
+settle: {ke_per_particle: 1.0e-8, max_time: 0.2}
+tool: {urdf: ../../urdf/cult.urdf, rotor: rotor_cult, rpm: 275, speed: 0.75, depth: 0.18, start_x: -0.25, y: 0.3}
+run: {distance: 0.74, land_s: 0.05, open_entry: 1, strip_width: 0.445, box_length: 0.1}
+timestep: {dt: 3.0e-5, max_speed: 100.0, reorder_every: 1000}
+output: {dir: results/cult_study, heightmap_cell: 0.01, surface_max_speed: 0.1, vtk_frames: 2, progress_s: 10.0,
+         checkpoint_every_s: 0.1}
