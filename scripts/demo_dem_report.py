@@ -11,6 +11,8 @@ import os
 import sys
 
 # Spec 6: the optimum's predicted values (eq 11) and the mean of its three verification runs.
+# Below this share of the strip's soil kept in the strip, the rotor dug it out (scripts/scenario_report.py too).
+STRIP_KEPT_WARN_PERCENT = 70.0
 STUDY = {"predicted": (81.95, 8.67), "measured": ((79.75 + 78.90 + 79.90) / 3, (8.90 + 8.81 + 9.03) / 3)}
 
 
@@ -77,11 +79,11 @@ def main():
         raise SystemExit("demo_dem_report: %s is missing (did agri dem run finish?)" % path)
     with open(path) as f:
         s = json.load(f)
-    for key in ("straw_cleaning_rate_percent", "flatness_mm"):
+    for key in ("straw_cleaning_rate_percent", "flatness_mm", "strip_soil_kept_percent"):
         if s.get(key) is None or not math.isfinite(s[key]):
             raise SystemExit("demo_dem_report: %s: %s is not a finite number" % (path, key))
     plots(dem, out, s)
-    cl, fl = s["straw_cleaning_rate_percent"], s["flatness_mm"]
+    cl, fl, kept = s["straw_cleaning_rate_percent"], s["flatness_mm"], s["strip_soil_kept_percent"]
     (pc, pf), (mc, mf) = STUDY["predicted"], STUDY["measured"]
     lines = [
         "## VRT soil bin (DEM) at the study's optimum",
@@ -96,6 +98,8 @@ def main():
         "| study, predicted (eq 11) | %.2f | %.2f |" % (pc, pf),
         "| study, measured (mean of 3) | %.2f | %.2f |" % (mc, mf),
         "",
+        "The strip's tilled soil still in the strip after the pass: %.1f %%." % kept,
+        "",
         "Departures from the study: see the header of config/dem/vrt_soil_bin_node.yaml (a reduced bin:"
         " 60 mm tilled layer, 50 mm blade depth); why the values differ: bench/README.md (vrt_trends).",
         "",
@@ -106,12 +110,19 @@ def main():
         "![surface](soil_heightmap.png) ![straw](straw_before_after.png)",
         "",
     ]
+    if kept < STRIP_KEPT_WARN_PERCENT:
+        warning = ("only %.0f %% of the strip's tilled soil is still in the strip: the rotor dug the strip out "
+                   "(a strip tiller loosens it), so the cleaning rate and flatness are those of a trench" % kept)
+        at = next(k for k, ln in enumerate(lines) if ln.startswith("The strip's tilled soil")) + 2
+        lines[at:at] = ["**Warning:** %s." % warning, ""]
+        print("[demo] warning: " + warning, file=sys.stderr)
     report = os.path.join(out, "report.json")
     summary = {}
     if os.path.exists(report):
         with open(report) as f:
             summary = json.load(f)
-    summary.update({"straw_cleaning_rate_percent": cl, "flatness_mm": fl, "n_particles": s["n_particles"],
+    summary.update({"straw_cleaning_rate_percent": cl, "flatness_mm": fl, "strip_soil_kept_percent": kept,
+                    "n_particles": s["n_particles"],
                     "simulated_s": s["simulated_s"], "wall_s": s["wall_s"],
                     "study_straw_cleaning_rate_percent": {"predicted": pc, "measured": mc},
                     "study_flatness_mm": {"predicted": pf, "measured": mf},

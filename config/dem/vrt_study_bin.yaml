@@ -1,11 +1,14 @@
 # The VRT soil bin at the study's depth (spec section 5) for `agri dem run`: one vertical rotor
 # at the two-goal optimum (eq 11: 1.09 m/s, 281.5 r/min, 6.89 cm straw) through a bonded bed of
 # the study's 150 mm tilled layer. Keys, units and defaults as in vrt_soil_bin.yaml.
-# Departures from the study, for a run of about 20 minutes on 2 cores:
+# Departures from the study, for a run of about 30 minutes on 2 cores (9 of them pour the bed
+# the first time; after that it comes from the cache):
 # - bin 0.82 x 0.45 m instead of 5 x 2.5 m: one strip, 100 mm of bed beside it on each side,
 #   an entry zone of 0.1 m and then two measuring frames of 0.25 x 0.25 m (the study: 8);
 # - pan 50 mm instead of 350 mm (the blades work down to the pan's top, not into it);
-# - one rotor, not the machine's row of rotors: the neighbouring strips are not worked.
+# - one rotor, not the machine's row of rotors: the neighbouring strips are not worked;
+# - the blades are the URDF's flat 60 x 20 x 230 mm plates, radial: the 1BQ blade's 45 deg
+#   slide-cut edge is not modelled.
 materials: materials_vrt.yaml   # bonded VRT soil, bonds fitted to the cone index 3.21e5 Pa
 seed: 1
 bed:

@@ -514,6 +514,11 @@ class DemCli(Base):
             rj = json.load(f)
         self.assertEqual(rj["straw_cleaning_rate_percent"], j["straw_cleaning_rate_percent"])
         self.assertEqual(rj["flatness_mm"], j["flatness_mm"])
+        self.assertEqual(rj["strip_soil_kept_percent"], j["strip_soil_kept_percent"])
+        self.assertGreater(j["strip_soil_kept_percent"], 0.0)
+        self.assertLessEqual(j["strip_soil_kept_percent"], 100.0)
+        with open(os.path.join(rep, "report.md")) as f:
+            self.assertEqual("**Warning:** only" in f.read(), j["strip_soil_kept_percent"] < 70.0)
         for k in ("n_particles", "simulated_s", "wall_s"):
             self.assertEqual(rj[k], j[k])
         self.assertAlmostEqual(rj["study_straw_cleaning_rate_percent"]["measured"], (79.75 + 78.90 + 79.90) / 3)
