@@ -221,6 +221,7 @@ def main():
     if not os.path.exists(s["scenario"]):
         fail(f"the scenario {s['scenario']} named in {path} is missing")
     fig = {"straw_cleaning_rate_percent": s["straw_cleaning_rate_percent"]}
+    warnings = []
     if machine == "plow":
         import yaml
         with open(s["scenario"]) as f:
@@ -237,6 +238,10 @@ def main():
         kept = [k for k in s.get("box_tilled_soil_kept_percent_per_box", []) if k is not None]
         if kept:
             fig["box_soil_kept_percent"] = sum(kept) / len(kept)
+            if fig["box_soil_kept_percent"] < 50.0:
+                warnings.append(f"the measured boxes keep only {fig['box_soil_kept_percent']:.0f} % of their soil: "
+                                "the bodies pushed it on instead of turning it into the furrows, and eq (15) here is "
+                                "the share of the crumbs left on the furrow floor, not a burial of turned slices")
         slices = plow_slices(s, path)
     elif machine == "cult":
         import yaml
@@ -268,7 +273,6 @@ def main():
             level = s.get(f"strip_surface_level_{when}_m")
             if level is not None:
                 fig[f"strip_surface_level_{when}_mm"] = 1000.0 * level
-    warnings = []
     if machine == "vrt" and fig["strip_soil_kept_percent"] < STRIP_KEPT_WARN_PERCENT:
         warnings.append(f"only {fig['strip_soil_kept_percent']:.0f} % of the strip's tilled soil is still in the strip "
                         f"(a strip tiller keeps it; below {STRIP_KEPT_WARN_PERCENT:.0f} % the rotor dug the strip out, "
@@ -302,10 +306,6 @@ def main():
             lines.append(f"| straw burial rate | {fig['straw_burial_rate_percent']:.2f} | |")
         if "box_soil_kept_percent" in fig:
             lines.append(f"| tilled soil left in the measured boxes, % of before | {fig['box_soil_kept_percent']:.1f} | |")
-            if fig["box_soil_kept_percent"] < 50.0:
-                lines += ["", f"**Warning:** the measured boxes keep only {fig['box_soil_kept_percent']:.0f} % of "
-                          "their soil: the bodies pushed it on instead of turning it into the furrows, and eq (15) "
-                          "here is the share of the crumbs left on the furrow floor, not a burial of turned slices."]
     if machine == "plow":
         for b, (lat, fwd) in enumerate(zip(fig["slice_lateral_displacement_m"], fig["slice_forward_displacement_m"])):
             if lat is not None:

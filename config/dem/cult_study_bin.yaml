@@ -8,11 +8,13 @@
 # shear test to the heavy clay's shear strength [sigma] = 166 kPa); the knives are the URDF's
 # straight 70 x 10 x 20 mm chisels whose edge ends at R (the 150 deg bend is not modelled); a
 # fixed time step of 30 us, under half the bonded soil's stable step (docs/dem_engine.md,
-# "Bonds"). Porosities CHOSEN as in cult_rotor_bin.yaml: the PLOW clay pours to about 0.41.
+# "Bonds"). Porosities CHOSEN (the CULT study prints none): the tilled layer as this 200 mm
+# layer of the PLOW clay pours (0.445; asked 0.42 it was compacted to 0.399, past the asked
+# value); the 30 mm pan is too thin to measure, and is poured as it falls.
 materials: materials_cult.yaml
 seed: 1
 bed: {length: 0.75, width: 0.6, tilled_depth: 0.2, pan_depth: 0.03, radius_min: 0.0045, radius_max: 0.0055,
-      tilled_porosity: 0.42, pan_porosity: 0.4}
+      tilled_porosity: 0.44, pan_porosity: 0.4}
 settle: {ke_per_particle: 1.0e-8, max_time: 0.2}
 tool: {urdf: ../../urdf/cult.urdf, rotor: rotor_cult, rpm: 275, speed: 0.75, depth: 0.18, start_x: -0.25, y: 0.3}
 run: {distance: 0.74, land_s: 0.05, open_entry: 1, strip_width: 0.445, box_length: 0.1}

@@ -68,6 +68,7 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
   auto opt = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
+  j["entry_sill_top_m"] = opt(sill_top_);
   j["strip_soil_before_kg"] = strip_.massBefore();
   j["strip_soil_kept_percent"] = opt(r.strip_kept_percent);
   j["strip_surface_level_before_m"] = opt(strip_level_before_);

@@ -427,8 +427,16 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
   // The rotor enters through the bin's open start (a blade sweeping through a wall would crush
   // the soil against it). A sill stays up to the pan's top, two diameters under the rotor: a
   // bonded bed would otherwise slide out on the floor, pushed as one slab.
-  if (cfg_.open_entry)
-    openEntry(sim, bed.width, std::min(bed.pan_depth, rotor_.z_bottom - 4 * bed.radius_max), tool_);
+  if (cfg_.open_entry) {
+    const double sill = std::min(bed.pan_depth, rotor_.z_bottom - 4 * bed.radius_max);
+    if (openEntry(sim, bed.width, sill, tool_)) {
+      sill_top_ = sill;
+    } else {
+      std::cerr << "[dem] warning: run.open_entry: the tool's lowest point is " << rotor_.z_bottom
+                << " m above the floor, less than two diameters: no sill holds the bed at the open "
+                   "end, and a bonded bed can slide out through it (a deeper pan keeps one)\n";
+    }
+  }
   // Soil or straw thrown more than 1 m from the bin (or 1 m above its surface: it would land
   // long after the measurement) is lost, as atoms leaving a LIGGGHTS box.
   sim.setDomain(Vec3(-1.0, -1.0, -0.05),

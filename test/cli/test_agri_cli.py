@@ -435,11 +435,13 @@ class ScenarioReport(Base):
         rep, _, err = self.report_of("plow", d, summary)
         self.assertEqual(rep["figures"]["slice_lateral_displacement_m"], [-0.02, 0.08])
         self.assertEqual(rep["figures"]["slice_forward_displacement_m"], [0.31, 0.02])
-        self.assertEqual(len([w for w in rep["warnings"] if "did not turn its slice" in w]), 2)
+        turned = [w for w in rep["warnings"] if "did not turn its slice" in w]
+        self.assertEqual(len(turned), 2)
         self.assertIn("body 1 did not turn its slice: it moved -20 mm towards the furrow, under half the 150 mm "
-                      "working width; it was pushed 310 mm on", rep["warnings"][0])
+                      "working width; it was pushed 310 mm on", turned[0])
         self.assertIn("body 2 did not turn its slice: its top layer lies at 70 mm, not below the slice's middle "
-                      "(50 mm)", rep["warnings"][1])
+                      "(50 mm)", turned[1])
+        self.assertIn("the measured boxes keep only 8 % of their soil", rep["warnings"][0])
         self.assertIn("did not turn its slice", err)
         del summary["slice_middle_z_m"]
         self.refused_report("plow", d, summary, "slice_middle_z_m")

@@ -227,6 +227,9 @@ TEST(SoilPass, TheEntryZoneIsLeftOutOfTheWorkedLengthAndTheStripsSoilIsCounted) 
   EXPECT_NEAR(j["strip_soil_kept_percent"].get<double>(), 100.0, 1e-9);
   EXPECT_NEAR(j["strip_surface_level_after_m"].get<double>(),
               j["strip_surface_level_before_m"].get<double>(), 1e-3);
+  // Its blades reach 20 mm under a surface about 40 mm high: 20 mm above the floor, less than
+  // two 11 mm diameters, so no sill can stand under them (and the run warns).
+  EXPECT_TRUE(j["entry_sill_top_m"].is_null());
   // The tiny bed's surface lies near its 40 mm of soil.
   EXPECT_NEAR(j["strip_surface_level_before_m"].get<double>(), 0.04, 0.01);
 }

@@ -183,6 +183,7 @@ class SoilBinRun {
   StripSoil strip_;                  ///< the worked strip's tilled soil before the pass
   std::vector<FurrowSlice> slices_;  ///< a plough group's slices, body by body
   std::optional<double> strip_level_before_;
+  std::optional<double> sill_top_;  ///< the open entry's sill (m above the floor); none: no sill
   std::vector<double> tracerMassInBoxes() const;
   /// Everything after the bed is poured (or restored from the cache): Q6, bonds, tracers,
   /// straw, the surface before, the boxes, the rotor and the open entry.
