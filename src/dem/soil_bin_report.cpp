@@ -69,6 +69,7 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
   j["entry_sill_top_m"] = opt(sill_top_);
+  j["soil_moving_percent_at_measure"] = r.soil_moving_percent;
   j["strip_soil_before_kg"] = strip_.massBefore();
   j["strip_soil_kept_percent"] = opt(r.strip_kept_percent);
   j["strip_surface_level_before_m"] = opt(strip_level_before_);

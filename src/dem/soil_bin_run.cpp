@@ -604,6 +604,17 @@ SoilBinResults SoilBinRun::measure() const {
   }
   if (all > 0) r.worked_breakage_percent = 100.0 * fine / all;
   r.strip_kept_percent = strip_.keptPercent(p);
+  {
+    const std::vector<uint8_t>& lost = sim_->lostParticles().flags();
+    double moving = 0.0, soil = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      if ((p.species[i] != tilled_ && p.species[i] != pan_) || (i < lost.size() && lost[i]))
+        continue;
+      soil += p.mass[i];
+      if (p.velocity(i).norm() > cfg_.surface_max_speed) moving += p.mass[i];
+    }
+    if (soil > 0) r.soil_moving_percent = 100.0 * moving / soil;
+  }
   for (const auto& slice : slices_)
     r.slices.push_back(slice.moved(p, sim_->lostParticles().flags()));
   r.strip_level_after = meanLevel(r.surface, wx.first, wx.second, sy.first, sy.second);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "agri_machine_stack/dem/checkpoint.hpp"
@@ -324,6 +325,12 @@ nlohmann::json SoilPass::finish(SoilBinResults* results) {
   tool_.flush();
   parts_.flush();
   const SoilBinResults res = run_.measure();
+  if (res.soil_moving_percent > 10.0) {
+    std::cerr << "[dem] warning: run.land_s: " << res.soil_moving_percent
+              << " % of the bed's soil still moves faster than output.surface_max_speed when it is "
+                 "measured; the surface (heightmaps, flatness, the strip's level) leaves it out: "
+                 "land for longer\n";
+  }
   run_.writeAfter(res, o_.dir);
   writeVtk(run_.sim(), o_.dir + "/frame_final.vtk");
   saveCheckpoint(run_.sim(), o_.dir + "/final.ckpt");

@@ -149,7 +149,7 @@ def check_restart(full, cut):
     # come out the same to the last bit (a stop-and-resume that only came close would be a
     # different pass: the DEM is chaotic).
     for k in ("pass_s", "straw_cleaning_rate_percent", "flatness_mm", "mean_power_w", "mean_axis_torque_nm", "mean_force_n",
-              "n_particles", "clods"):
+              "n_particles", "clods", "strip_soil_kept_percent", "strip_surface_level_after_m"):
         if b.get(k) is None or b[k] != a[k]:
             fail(f"resumed run: {k} = {b.get(k)}, uninterrupted {a.get(k)}")
     if boxes(full) != boxes(cut):

@@ -230,6 +230,17 @@ TEST(SoilPass, TheEntryZoneIsLeftOutOfTheWorkedLengthAndTheStripsSoilIsCounted) 
   // Its blades reach 20 mm under a surface about 40 mm high: 20 mm above the floor, less than
   // two 11 mm diameters, so no sill can stand under them (and the run warns).
   EXPECT_TRUE(j["entry_sill_top_m"].is_null());
+  // The settled bed is at rest; set moving at 0.2 m/s (over the 0.1 m/s surface limit), all of
+  // it counts as still moving, and the heightmap finds no soil: every probe stops on the floor.
+  EXPECT_LT(j["soil_moving_percent_at_measure"].get<double>(), 1.0);
+  {
+    Particles& q = entry.sim().particles();
+    for (size_t i = 0; i < q.size(); ++i) q.setVelocity(i, Vec3(0.2, 0.0, 0.0));
+    const nlohmann::json moving = entry.summary(entry.measure());
+    EXPECT_DOUBLE_EQ(moving["soil_moving_percent_at_measure"].get<double>(), 100.0);
+    EXPECT_DOUBLE_EQ(moving["strip_surface_level_after_m"].get<double>(), 0.0);
+    for (size_t i = 0; i < q.size(); ++i) q.setVelocity(i, Vec3::Zero());
+  }
   // The tiny bed's surface lies near its 40 mm of soil.
   EXPECT_NEAR(j["strip_surface_level_before_m"].get<double>(), 0.04, 0.01);
 }

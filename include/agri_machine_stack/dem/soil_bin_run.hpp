@@ -104,6 +104,9 @@ struct SoilBinResults {
   /// VRT: the share of the worked strip's tilled soil mass still in the strip's band after the
   /// pass (StripSoil; none: no tilled soil in the strip), and the strip's mean surface level.
   std::optional<double> strip_kept_percent, strip_level_after;
+  /// The bed's soil mass share (%) still faster than output.surface_max_speed when measured:
+  /// the heightmap leaves it out, so a large share (a bed still ringing) empties the surface.
+  double soil_moving_percent = 0.0;
   /// PLOW, body by body: where its furrow slice went (FurrowSlice; none: no soil left).
   std::vector<std::optional<FurrowSlice::Moved>> slices;
 };
