@@ -57,6 +57,8 @@ function(ams_cli_test name script timeout)
 endfunction()
 # JSON outputs and failure messages.
 ams_cli_test(agri_cli test_agri_cli.py 300)
+# scripts/scenario_report.py on hand-made summaries: figures, warnings, refused summaries.
+ams_cli_test(scenario_report_cli test_scenario_report.py 120)
 # `agri dem run` interrupted (SIGTERM, SIGINT) and resumed: the same files byte for byte.
 ams_cli_test(agri_resume_cli test_agri_resume.py 300)
 # The guidance debugging commands and `agri isobus replay`.
