@@ -10,9 +10,9 @@ import math
 import os
 import sys
 
+from scenario_report import STRIP_KEPT_WARN_PERCENT  # one bound for the demo and the scenario reports
+
 # Spec 6: the optimum's predicted values (eq 11) and the mean of its three verification runs.
-# Below this share of the strip's soil kept in the strip, the rotor dug it out (scripts/scenario_report.py too).
-STRIP_KEPT_WARN_PERCENT = 70.0
 STUDY = {"predicted": (81.95, 8.67), "measured": ((79.75 + 78.90 + 79.90) / 3, (8.90 + 8.81 + 9.03) / 3)}
 
 

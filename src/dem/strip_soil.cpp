@@ -4,15 +4,27 @@
 
 namespace agri_machine_stack {
 namespace dem {
+namespace {
+
+/// Size of an array indexed by particle id (ids are the indices the particles were added with).
+size_t idSpan(const Particles& p) {
+  uint32_t max_id = 0;
+  for (size_t i = 0; i < p.size(); ++i) max_id = std::max(max_id, p.id[i]);
+  return p.size() ? max_id + 1 : 0;
+}
+
+bool isOneOf(int species, const std::vector<int>& of) {
+  return std::find(of.begin(), of.end(), species) != of.end();
+}
+
+}  // namespace
 
 StripSoil::StripSoil(const Particles& p, const std::vector<int>& species, const Box& worked,
                      const Box& band)
     : band_(band) {
-  uint32_t max_id = 0;
-  for (size_t i = 0; i < p.size(); ++i) max_id = std::max(max_id, p.id[i]);
-  marked_.assign(p.size() ? max_id + 1 : 0, 0);
+  marked_.assign(idSpan(p), 0);
   for (size_t i = 0; i < p.size(); ++i) {
-    if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
+    if (!isOneOf(p.species[i], species)) continue;
     if (!worked.contains(p.position(i))) continue;
     marked_[p.id[i]] = 1;
     mass_before_ += p.mass[i];
@@ -31,12 +43,10 @@ std::optional<double> StripSoil::keptPercent(const Particles& p) const {
 }
 
 FurrowSlice::FurrowSlice(const Particles& p, const std::vector<int>& species, const Box& slice) {
-  uint32_t max_id = 0;
-  for (size_t i = 0; i < p.size(); ++i) max_id = std::max(max_id, p.id[i]);
-  marks_.assign(p.size() ? max_id + 1 : 0, Mark{});
+  marks_.assign(idSpan(p), Mark{});
   double z_lo = 1e300, z_hi = -1e300;
   for (size_t i = 0; i < p.size(); ++i) {
-    if (std::find(species.begin(), species.end(), p.species[i]) == species.end()) continue;
+    if (!isOneOf(p.species[i], species)) continue;
     const Vec3 x = p.position(i);
     if (!slice.contains(x)) continue;
     marks_[p.id[i]] = {true, false, x};

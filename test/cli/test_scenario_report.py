@@ -17,6 +17,12 @@ class ScenarioReport(Base):
         return subprocess.run(["/usr/bin/python3", os.path.join(SRC, "scripts", "scenario_report.py"), *args],
                               capture_output=True, text=True)
 
+    def machine_dir(self, machine, scenario_text):
+        """The output folder of a machine's run and its scenario file (a header, then YAML)."""
+        d = os.path.join(self.tmp, machine)
+        os.makedirs(d)
+        return d, self.path(machine + ".yaml", scenario_text)
+
     def report_of(self, machine, d, summary):
         """Writes summary.json into d, runs the report (it must succeed): (report.json, report.md, stderr)."""
         with open(os.path.join(d, "summary.json"), "w") as f:
@@ -37,10 +43,8 @@ class ScenarioReport(Base):
         self.assertIn(needle, r.stderr)
 
     def test_plant_equivalent_power_by_hand(self):
-        d = os.path.join(self.tmp, "plant")
-        os.makedirs(d)
-        scen = self.path("plant.yaml", "# PLANT test bin\n# Departures from the study: a small bin,\n"
-                                       "# and no plates.\nmaterials: m.yaml\n")
+        d, scen = self.machine_dir("plant", "# PLANT test bin\n# Departures from the study: a small bin,\n"
+                                            "# and no plates.\nmaterials: m.yaml\n")
         summary = {"scenario": scen, "bin_m": [1.1, 0.5, 0.05], "n_particles": 1000, "n_straw": 10,
                    "simulated_s": 0.5, "wall_s": 12.0, "forward_speed_mps": 2.75, "rotor_rpm": 625.0,
                    "tool": "plant.urdf rotor_clear_1", "straw_cleaning_rate_percent": 88.0, "mean_power_w": 1531.0,
@@ -62,10 +66,8 @@ class ScenarioReport(Base):
         self.assertIn("1000 particles", md)
 
     def test_cult_breakage_and_knife_torque(self):
-        d = os.path.join(self.tmp, "cult")
-        os.makedirs(d)
-        scen = self.path("cult.yaml", "# CULT test bin\n# Departures from the study: shallow.\n"
-                                      "materials: m.yaml\ntool: {depth: 0.05}\n")
+        d, scen = self.machine_dir("cult", "# CULT test bin\n# Departures from the study: shallow.\n"
+                                           "materials: m.yaml\ntool: {depth: 0.05}\n")
         summary = {"scenario": scen, "bin_m": [0.75, 0.6, 0.08], "n_particles": 2000, "n_straw": 0,
                    "simulated_s": 1.0, "wall_s": 30.0, "forward_speed_mps": 0.75, "rotor_rpm": 275.0,
                    "tool": "cult.urdf rotor_cult", "straw_cleaning_rate_percent": None,
@@ -107,10 +109,8 @@ class ScenarioReport(Base):
                                places=6)
 
     def test_plow_burial_beside_eq16(self):
-        d = os.path.join(self.tmp, "plow")
-        os.makedirs(d)
-        scen = self.path("plow.yaml", "# PLOW test bin\n# Departures from the study: half scale.\n"
-                                      "materials: m.yaml\ntool: {plough: {theta: 10, delta_theta: 9}}\n")
+        d, scen = self.machine_dir("plow", "# PLOW test bin\n# Departures from the study: half scale.\n"
+                                           "materials: m.yaml\ntool: {plough: {theta: 10, delta_theta: 9}}\n")
         summary = {"scenario": scen, "bin_m": [0.9, 0.55, 0.125], "n_particles": 3000, "n_straw": 0,
                    "simulated_s": 0.7, "wall_s": 20.0, "forward_speed_mps": 1.1, "rotor_rpm": 0.0,
                    "tool": "plough body", "straw_cleaning_rate_percent": None,
@@ -165,9 +165,7 @@ class ScenarioReport(Base):
         self.refused_report("plow", d, summary, "slice_middle_z_m")
 
     def test_vrt_strip_kept_and_the_dug_out_warning(self):
-        d = os.path.join(self.tmp, "vrt")
-        os.makedirs(d)
-        scen = self.path("vrt.yaml", "# VRT test bin\n# Departures from the study: one rotor.\nmaterials: m.yaml\n")
+        d, scen = self.machine_dir("vrt", "# VRT test bin\n# Departures from the study: one rotor.\nmaterials: m.yaml\n")
         summary = {"scenario": scen, "bin_m": [0.82, 0.45, 0.2], "n_particles": 5000, "n_straw": 20,
                    "simulated_s": 0.8, "wall_s": 60.0, "forward_speed_mps": 1.09, "rotor_rpm": 281.5,
                    "tool": "vrt.urdf rotor_1", "straw_cleaning_rate_percent": 80.0, "flatness_mm": 9.5,
