@@ -104,15 +104,15 @@ void Simulation::bondForces() {
     if (b.state.broken) continue;
     const PairPosition &a = pos[b.i], &c = pos[b.j];
     const Vec3 d(a.x - c.x, a.y - c.y, a.z - c.z);
-    const double dist = d.norm();
-    if (dist <= 0.0) continue;
-    const Vec3 n = d / dist;
+    const double dist2 = d.squaredNorm();
+    if (!(dist2 > 0.0)) continue;
+    const Vec3 n = d * (1.0 / std::sqrt(dist2));
     const PairMotion &mi = motion[b.i], &mj = motion[b.j];
     const Vec3 wi(mi.wx, mi.wy, mi.wz), wj(mj.wx, mj.wy, mj.wz);
     BondKinematics k;
     k.normal = n;
-    k.v_rel =
-        Vec3(mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz) + wi.cross(-a.r * n) - wj.cross(c.r * n);
+    // v_i - v_j + w_i x (-r_i n) - w_j x (r_j n) = v_i - v_j - (r_i w_i + r_j w_j) x n
+    k.v_rel = Vec3(mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz) - (a.r * wi + c.r * wj).cross(n);
     k.w_rel = wi - wj;
     if (!b.model.update(b.state, k, dt)) continue;
     const Vec3 m = b.state.twist_moment * n + b.state.bend_moment;
