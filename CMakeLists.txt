@@ -119,7 +119,7 @@ ams_module(ams_planter
   SYSTEM_INCLUDES ${EIGEN3_INCLUDE_DIR})
 ams_module(ams_dem
   SOURCES src/dem/species.cpp src/dem/particles.cpp src/dem/contact_models.cpp
-          src/dem/neighbor_list.cpp src/dem/simulation.cpp src/dem/simulation_forces.cpp src/dem/simulation_state.cpp
+          src/dem/neighbor_list.cpp src/dem/simulation.cpp src/dem/simulation_forces.cpp src/dem/pair_batch.cpp src/dem/simulation_state.cpp
           src/dem/checkpoint.cpp src/dem/parallel_bond.cpp src/dem/clump.cpp src/dem/tool_mesh.cpp
           src/dem/urdf_tool.cpp src/dem/active_region.cpp src/dem/materials_yaml.cpp
           src/dem/soil_bin.cpp src/dem/bed_builder.cpp src/dem/bed_cache.cpp src/dem/soil_tests.cpp
@@ -136,6 +136,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 else()
   target_compile_options(ams_dem PRIVATE -fno-math-errno)
 endif()
+# The pair loop's lanes (pair_batch.cpp) run their branches as selects only when the compiler
+# may compute both sides (no FP traps are enabled, so none can be raised); the values are the
+# same.
+set_source_files_properties(src/dem/pair_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 set(AMS_CORE_LIBRARIES ams_machine ams_blades ams_kinematics ams_io ams_doe ams_quality
     ams_guidance ams_planter ams_dem)
 

@@ -20,6 +20,8 @@
 #include <string>
 
 #include "agri_machine_stack/dem/soil_bin.hpp"
+#include "agri_machine_stack/dem/soil_bin_run.hpp"
+#include "agri_machine_stack/dem/soil_pass.hpp"
 #include "agri_machine_stack/io/run_program.hpp"
 
 using namespace agri_machine_stack::dem;
@@ -35,7 +37,52 @@ struct Case {
   double ours, theirs;
   StepProfile profile;
   size_t bonds;
+  double simulated_s = 0.0, wall_s = 0.0;  ///< vrt_study_depth: the pass timed
 };
+
+/// vrt_study_depth (ours only): the VRT pass on the study-depth bin (config/dem/
+/// vrt_study_bin.yaml, the study's optimum), its bed from the cache (or poured, untimed), over
+/// `distance` m of the rotor's travel and the landing after it. Only the pass is timed.
+Case vrtStudyPass(const std::string& scenario, const std::string& dir, double distance,
+                  int threads) {
+  SoilBinConfig cfg = loadSoilBinConfig(scenario);
+  cfg.dir = dir + "/vrt_study_depth";
+  cfg.distance = distance;
+  cfg.vtk_frames = 0;
+  cfg.checkpoint_every_s = 1e9;
+  std::filesystem::create_directories(cfg.dir);
+  omp_set_num_threads(threads);
+  SoilBinRun run(cfg);
+  run.prepare();
+  const BinRotor& rotor = run.rotor();
+  SoilPass::Options po;
+  po.dir = cfg.dir;
+  po.vtk_frames = 0;
+  po.checkpoint_every_s = 1e9;
+  po.progress_s = 60.0;
+  po.progress = [](const std::string& line) {
+    std::cerr << "[bench] vrt_study_depth: " << line << "\n";
+  };
+  SoilPass pass(
+      run, [&rotor](double t) { rotor.place(t); }, po);
+  pass.begin();
+  const Simulation& sim = run.sim();
+  const long step0 = sim.stepCount();
+  const auto a = std::chrono::steady_clock::now();
+  pass.runToEnd();
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  const long steps = sim.stepCount() - step0;
+  Case c{"vrt_study_depth", threads,           sim.particles().size(), sim.dt(), steps, 0.0, 0.0,
+         StepProfile(),     sim.bonds().size()};
+  c.ours = c.n * static_cast<double>(steps) / sec;
+  c.simulated_s = pass.passTime();
+  c.wall_s = sec;
+  std::fprintf(stderr,
+               "[bench] vrt_study_depth, %d thread(s): %zu particles, %zu bonds, %ld steps of "
+               "%.3g s in %.0f s: %.3g ms per step, %.0f s of wall time per simulated s\n",
+               threads, c.n, c.bonds, steps, c.dt, sec, 1e3 * sec / steps, sec / c.simulated_s);
+  return c;
+}
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -155,6 +202,8 @@ int main(int argc, char** argv) {
   long steps = 1000;
   std::string json_path, dir = "_build/bench_dem";
   bool ours_only = false, reuse_bed = false;
+  double vrt_distance = 0.3;
+  std::string vrt_scenario = "config/dem/vrt_study_bin.yaml";
   app.add_option("--youngs", youngs, "Young's modulus (Pa); default 2 G (1 + nu) = 1.656e8");
   app.add_option("--steps", steps, "steps timed per case (default 1000)");
   app.add_option("--settle", settle_time, "settling time before timing (s, default 0.15)");
@@ -163,7 +212,26 @@ int main(int argc, char** argv) {
   app.add_option("--dir", dir, "work folder");
   app.add_flag("--ours-only", ours_only, "skip LIGGGHTS (a quick look at our rates)");
   app.add_flag("--reuse-bed", reuse_bed, "reuse the settled bed of an earlier run in --dir");
+  app.add_option("--vrt-distance", vrt_distance,
+                 "vrt_study_depth: the rotor's travel timed (m, default 0.3; 0: leave the case "
+                 "out; the scenario's whole pass: 0.82)");
+  app.add_option("--vrt-scenario", vrt_scenario,
+                 "vrt_study_depth: the study-depth VRT scenario (default "
+                 "config/dem/vrt_study_bin.yaml)");
   CLI11_PARSE(app, argc, argv);
+  // The study-depth scenario is read first: a bad one stops the benchmark before the bed.
+  if (!(vrt_distance >= 0.0)) {
+    std::cerr << "dem_bench: error: --vrt-distance " << vrt_distance << ": must be >= 0 m\n";
+    return 2;
+  }
+  if (vrt_distance > 0.0) {
+    try {
+      (void)loadSoilBinConfig(vrt_scenario);
+    } catch (const std::exception& e) {
+      std::cerr << "dem_bench: error: --vrt-scenario: " << e.what() << "\n";
+      return 2;
+    }
+  }
   std::filesystem::create_directories(dir);
   dir = std::filesystem::absolute(dir).string();  // LIGGGHTS reads its files by this path
   MaterialTable m;
@@ -285,6 +353,15 @@ int main(int argc, char** argv) {
       cases.push_back(c);
     }
   }
+  if (vrt_distance > 0.0) {
+    try {
+      cases.push_back(vrtStudyPass(vrt_scenario, dir, vrt_distance, omp_get_num_procs()));
+    } catch (const std::exception& e) {
+      std::cerr << "dem_bench: error: vrt_study_depth (" << vrt_scenario << "): " << e.what()
+                << "\n";
+      return 1;
+    }
+  }
   nlohmann::json out = nlohmann::json::array();
   std::printf("%-8s %7s %8s %10s %6s %14s %14s %7s %8s\n", "case", "threads", "N", "dt", "steps",
               "ours p-s/s", "liggghts p-s/s", "ratio", "scaling");
@@ -314,11 +391,21 @@ int main(int argc, char** argv) {
       row["bonds"] = c.bonds;
       row["cost_vs_settled"] = rateOf("settled", c.threads) / c.ours;  // time per step, x
     }
+    if (c.name == "vrt_study_depth") {
+      row["bonds"] = c.bonds;
+      row["simulated_s"] = c.simulated_s;
+      row["wall_s"] = c.wall_s;
+      row["wall_s_per_simulated_s"] = c.wall_s / c.simulated_s;
+    }
     const StepProfile& pr = c.profile;
-    row["profile_fraction"] = {
-        {"pairs", pr.pairs / pr.total()},           {"bonds", pr.bonds / pr.total()},
-        {"walls", pr.walls / pr.total()},           {"tools", pr.tools / pr.total()},
-        {"neighbours", pr.neighbours / pr.total()}, {"integration", pr.integration / pr.total()}};
+    if (!(pr.total() > 0)) {
+      row["profile_fraction"] = nullptr;  // vrt_study_depth: the scenario runs unprofiled
+    } else {
+      row["profile_fraction"] = {
+          {"pairs", pr.pairs / pr.total()},           {"bonds", pr.bonds / pr.total()},
+          {"walls", pr.walls / pr.total()},           {"tools", pr.tools / pr.total()},
+          {"neighbours", pr.neighbours / pr.total()}, {"integration", pr.integration / pr.total()}};
+    }
     out.push_back(row);
     auto num = [](const nlohmann::json& v, const char* f) {
       return v.is_null() ? std::string("-") : fmt(f, v.get<double>());

@@ -38,9 +38,14 @@ def plots(dem, out, s):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    maps = [grid(read_csv(os.path.join(dem, "heightmap_%s.csv" % name))) for name in ("before", "after")]
+    # One colour scale for both maps, so that a colour is the same height before and after.
+    finite = [v for _, _, z in maps for row in z for v in row if v == v]
+    lo, hi = (min(finite), max(finite)) if finite else (0.0, 1.0)
     for k, name in enumerate(("before", "after")):
-        xs, ys, z = grid(read_csv(os.path.join(dem, "heightmap_%s.csv" % name)))
-        im = ax[k].imshow(z, origin="lower", extent=(xs[0], xs[-1], ys[0], ys[-1]), aspect="equal", cmap="terrain")
+        xs, ys, z = maps[k]
+        im = ax[k].imshow(z, origin="lower", extent=(xs[0], xs[-1], ys[0], ys[-1]), aspect="equal", cmap="terrain",
+                          vmin=lo, vmax=hi)
         fig.colorbar(im, ax=ax[k], label="surface height (mm)")
         (x0, x1), (y0, y1) = s["worked_x_m"], s["strip_y_m"]
         ax[k].plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], "k--", lw=1, label="measured strip")

@@ -338,6 +338,16 @@ long Simulation::forcesOfRange(int t) {
   size_t next_cross = c < c_end ? fp.cross[c] : static_cast<size_t>(-1);
   size_t oc = c;  // the cross slot the contacts pass reads next
   Vec3 f, ti, tj;
+  // One batch's entries, in pair order: a cross slot, a lane of the batch, or a pair computed
+  // on its own (JKR).
+  struct Entry {
+    enum Kind : uint8_t { kCross, kLane, kAlone } kind;
+    uint32_t i, j, k, slot;
+  };
+  constexpr int kEntries = 2 * PairBatch::kLanes;
+  Entry entry[kEntries];
+  PairBatch batch;
+  Vec3 alone_f[kEntries], alone_ti[kEntries], alone_tj[kEntries];
   const size_t k_end = fp.block[t + 1];
   for (size_t k0 = fp.block[t]; k0 < k_end; k0 += kChunk) {
     const size_t k1 = std::min(k_end, k0 + kChunk);
@@ -359,35 +369,79 @@ long Simulation::forcesOfRange(int t) {
       m += in_reach;
       if (held[k] & !in_reach) kernel.forget(k);
     }
-    for (size_t e = 0; e < m; ++e) {
-      const size_t k = nk[e];
-      const uint32_t i = pairs[k].first, j = pairs[k].second;
-      PairLoad& li = load[i];
-      if (nd[e] < 0.0) {
-        const double* o = fp.out.data() + 9 * oc++;
-        li.fx += o[0];
-        li.fy += o[1];
-        li.fz += o[2];
-        li.tx += o[3];
-        li.ty += o[4];
-        li.tz += o[5];
-        continue;
+    // The contacts in lanes (PairBatch): each batch gathers up to kLanes plain-Hertz
+    // contacts, computes them together, and adds every entry's loads in pair order. A cross
+    // slot adds what the cross pass computed; a JKR pair is computed on its own.
+    size_t e = 0;
+    while (e < m) {
+      int lanes = 0, entries = 0;
+      for (; e < m && lanes < PairBatch::kLanes && entries < kEntries; ++e) {
+        const size_t k = nk[e];
+        const uint32_t i = pairs[k].first, j = pairs[k].second;
+        Entry& en = entry[entries];
+        en.i = i;
+        en.j = j;
+        if (nd[e] < 0.0) {
+          en.kind = Entry::kCross;
+          en.slot = static_cast<uint32_t>(oc++);
+          ++entries;
+          continue;
+        }
+        const PairParameters& pp = kernel.params(i, j);
+        if (!kernel.touches(k, i, j, nd[e], pp)) continue;
+        ++contacts;
+        en.k = static_cast<uint32_t>(k);
+        if (pp.surface_energy > 0.0) {
+          en.kind = Entry::kAlone;
+          en.slot = static_cast<uint32_t>(entries);
+          kernel.compute(k, i, j, nd[e], pp, alone_f[entries], alone_ti[entries],
+                         alone_tj[entries]);
+        } else {
+          en.kind = Entry::kLane;
+          en.slot = static_cast<uint32_t>(lanes);
+          kernel.gather(batch, lanes++, k, i, j, nd[e], pp);
+        }
+        ++entries;
       }
-      if (!kernel.contact(k, i, j, nd[e], f, ti, tj)) continue;
-      ++contacts;
-      PairLoad& lj = load[j];
-      li.fx += f.x();
-      li.fy += f.y();
-      li.fz += f.z();
-      li.tx += ti.x();
-      li.ty += ti.y();
-      li.tz += ti.z();
-      lj.fx += -f.x();
-      lj.fy += -f.y();
-      lj.fz += -f.z();
-      lj.tx += tj.x();
-      lj.ty += tj.y();
-      lj.tz += tj.z();
+      computePairBatch(batch, lanes, kernel.dt);
+      for (int q = 0; q < entries; ++q) {
+        const Entry& en = entry[q];
+        PairLoad& li = load[en.i];
+        if (en.kind == Entry::kCross) {
+          const double* o = fp.out.data() + 9 * static_cast<size_t>(en.slot);
+          li.fx += o[0];
+          li.fy += o[1];
+          li.fz += o[2];
+          li.tx += o[3];
+          li.ty += o[4];
+          li.tz += o[5];
+          continue;
+        }
+        if (en.kind == Entry::kLane) {
+          const int l = static_cast<int>(en.slot);
+          kernel.shear[en.k] = Vec3(batch.xix[l], batch.xiy[l], batch.xiz[l]);
+          f = Vec3(batch.fx[l], batch.fy[l], batch.fz[l]);
+          ti = Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
+          tj = Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
+        } else {
+          f = alone_f[en.slot];
+          ti = alone_ti[en.slot];
+          tj = alone_tj[en.slot];
+        }
+        PairLoad& lj = load[en.j];
+        li.fx += f.x();
+        li.fy += f.y();
+        li.fz += f.z();
+        li.tx += ti.x();
+        li.ty += ti.y();
+        li.tz += ti.z();
+        lj.fx += -f.x();
+        lj.fy += -f.y();
+        lj.fz += -f.z();
+        lj.tx += tj.x();
+        lj.ty += tj.y();
+        lj.tz += tj.z();
+      }
     }
   }
   for (uint32_t i = fp.bound[t]; i < fp.bound[t + 1]; ++i) {

@@ -4,6 +4,7 @@ URDF element) and the value. Each case runs the node in its own namespace and wa
 to exit with status 1."""
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -40,6 +41,13 @@ class BadConfig(unittest.TestCase):
             cls.tractor = f.read()
         with open(os.path.join(URDF, "vrt.urdf")) as f:
             cls.vrt = f.read()
+
+    # Each case writes only into a folder of its own, removed after it.
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="ams_bad_config_")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
 
     def run_case(self, node, params, must_contain, implement=None, tractor=True, timeout=30):
         BadConfig.count += 1
@@ -133,8 +141,7 @@ class BadConfig(unittest.TestCase):
         self.run_case("dem_soil_node", {}, ["dem_soil/scenario", "required"])
 
     def test_dem_soil_scenario_repeats_the_rotor_speed(self):
-        import tempfile
-        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+        with open(os.path.join(self.tmp, "repeats_rpm.yaml"), "w") as f:
             f.write(f"materials: {PKG}/config/dem/materials_vrt.yaml\n"
                     "bed: {length: 0.1, width: 0.1, tilled_depth: 0.02, pan_depth: 0.01}\n"
                     "tool: {start_x: -0.1, rpm: 300}\n")
@@ -142,12 +149,12 @@ class BadConfig(unittest.TestCase):
 
     def test_dem_soil_unknown_rotor_link(self):
         self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
-                                        "rotor_link": "rotor_99", "output_dir": "/tmp/ams_bad_dem_soil"},
+                                        "rotor_link": "rotor_99", "output_dir": self.tmp},
                       ["rotor_link", "rotor_99"])
 
     def test_dem_soil_needs_sim_time(self):
         self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
-                                        "output_dir": "/tmp/ams_bad_dem_soil"}, ["/use_sim_time"])
+                                        "output_dir": self.tmp}, ["/use_sim_time"])
 
     # Seeding the bin needs a planter row that exists and a scenario that can drop seeds.
     def test_dem_soil_seed_row_on_an_implement_without_rows(self):
@@ -170,7 +177,7 @@ class BadConfig(unittest.TestCase):
     def test_dem_soil_resume_from_a_foreign_state(self):
         # A node_state.json without the pass clock of the next tick (an older or foreign file)
         # stops the resume, naming the file and the key: the run is not continued on guesses.
-        out = tempfile.mkdtemp(prefix="ams_bad_resume_")
+        out = self.tmp
         with open(os.path.join(out, "node.ckpt"), "w") as f:
             f.write("not read: the state is checked first\n")
         with open(os.path.join(out, "node_state.json"), "w") as f:
@@ -199,7 +206,7 @@ class BadConfig(unittest.TestCase):
         rospy.set_param("/use_sim_time", True)
         try:
             self.run_case("dem_soil_node", {"scenario": os.path.join(PKG, "test", "data", "dem_tiny_node.yaml"),
-                                            "output_dir": tempfile.mkdtemp(prefix="ams_bad_start_"),
+                                            "output_dir": self.tmp,
                                             "start_timeout": 1.0},
                           ["rotor_1", "stood still", "start_timeout", "cmd_vel"], timeout=180)
         finally:

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agri_machine_stack/dem/contact_models.hpp"
+#include "agri_machine_stack/dem/pair_batch.hpp"
 #include "agri_machine_stack/dem/particles.hpp"
 #include "agri_machine_stack/dem/species.hpp"
 
@@ -51,10 +52,21 @@ struct PairKernel {
   /// the JKR reach of its species, or both are members of one clump): its history then goes.
   AMS_DEM_INLINE bool contact(size_t k, uint32_t i, uint32_t j, double d2, Vec3& f, Vec3& ti,
                               Vec3& tj) const {
-    const PairPosition& a = pos[i];
-    const PairPosition& b = pos[j];
-    const double ri = a.r, rj = b.r;
-    const PairParameters& pp = table[static_cast<size_t>(species[i]) * n_species + species[j]];
+    const PairParameters& pp = params(i, j);
+    if (!touches(k, i, j, d2, pp)) return false;
+    return compute(k, i, j, d2, pp, f, ti, tj);
+  }
+
+  const PairParameters& params(uint32_t i, uint32_t j) const {
+    return table[static_cast<size_t>(species[i]) * n_species + species[j]];
+  }
+
+  /// Whether pair k = (i, j) at squared distance d2 touches (within the JKR reach of its
+  /// species, and not two members of one clump). Its history is kept (held) when it does,
+  /// and goes when it does not.
+  AMS_DEM_INLINE bool touches(size_t k, uint32_t i, uint32_t j, double d2,
+                              const PairParameters& pp) const {
+    const double ri = pos[i].r, rj = pos[j].r;
     double reach = ri + rj;
     if (pp.surface_energy > 0.0) reach -= JkrNormal::cutoffOverlap(pp, ri * rj / (ri + rj));
     if (d2 >= reach * reach || (clump_of[i] >= 0 && clump_of[i] == clump_of[j])) {
@@ -62,6 +74,57 @@ struct PairKernel {
       return false;
     }
     held[k] = 1;
+    return true;
+  }
+
+  /// Lane l of a PairBatch gets touching pair k's contact, as compute() would see it (plain
+  /// Hertz pairs only: pp.surface_energy == 0).
+  AMS_DEM_INLINE void gather(PairBatch& bt, int l, size_t k, uint32_t i, uint32_t j, double d2,
+                             const PairParameters& pp) const {
+    const PairPosition& a = pos[i];
+    const PairPosition& b = pos[j];
+    const PairMotion& mi = motion[i];
+    const PairMotion& mj = motion[j];
+    const double ri = a.r, rj = b.r;
+    const double dist = std::sqrt(d2);
+    const Vec3 n = Vec3(a.x - b.x, a.y - b.y, a.z - b.z) * (1.0 / dist);
+    const Vec3 wi(mi.wx, mi.wy, mi.wz), wj(mj.wx, mj.wy, mj.wz);
+    const Vec3 v = Vec3(mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz) - (ri * wi + rj * wj).cross(n);
+    bt.nx[l] = n.x();
+    bt.ny[l] = n.y();
+    bt.nz[l] = n.z();
+    bt.overlap[l] = ri + rj - dist;
+    bt.r_eff[l] = ri * rj / (ri + rj);
+    bt.m_eff[l] = mi.mass * mj.mass / (mi.mass + mj.mass);
+    bt.vx[l] = v.x();
+    bt.vy[l] = v.y();
+    bt.vz[l] = v.z();
+    bt.ri[l] = ri;
+    bt.rj[l] = rj;
+    bt.wix[l] = wi.x();
+    bt.wiy[l] = wi.y();
+    bt.wiz[l] = wi.z();
+    bt.wjx[l] = wj.x();
+    bt.wjy[l] = wj.y();
+    bt.wjz[l] = wj.z();
+    bt.e_star[l] = pp.e_star;
+    bt.g_star[l] = pp.g_star;
+    bt.beta[l] = pp.beta;
+    bt.sqrt_st_over_sn[l] = pp.sqrt_st_over_sn;
+    bt.friction[l] = pp.friction;
+    bt.rolling[l] = pp.rolling_friction;
+    const Vec3& xi = shear[k];
+    bt.xix[l] = xi.x();
+    bt.xiy[l] = xi.y();
+    bt.xiz[l] = xi.z();
+  }
+
+  /// The contact of touching pair k (touches() said so), one pair at a time.
+  AMS_DEM_INLINE bool compute(size_t k, uint32_t i, uint32_t j, double d2, const PairParameters& pp,
+                              Vec3& f, Vec3& ti, Vec3& tj) const {
+    const PairPosition& a = pos[i];
+    const PairPosition& b = pos[j];
+    const double ri = a.r, rj = b.r;
     const PairMotion& mi = motion[i];
     const PairMotion& mj = motion[j];
     const double dist = std::sqrt(d2);
