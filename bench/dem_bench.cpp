@@ -48,8 +48,6 @@ Case vrtStudyPass(const std::string& scenario, const std::string& dir, double di
   SoilBinConfig cfg = loadSoilBinConfig(scenario);
   cfg.dir = dir + "/vrt_study_depth";
   cfg.distance = distance;
-  cfg.vtk_frames = 0;
-  cfg.checkpoint_every_s = 1e9;
   std::filesystem::create_directories(cfg.dir);
   omp_set_num_threads(threads);
   SoilBinRun run(cfg);
@@ -58,7 +56,7 @@ Case vrtStudyPass(const std::string& scenario, const std::string& dir, double di
   SoilPass::Options po;
   po.dir = cfg.dir;
   po.vtk_frames = 0;
-  po.checkpoint_every_s = 1e9;
+  po.checkpoint_every_s = 0.0;  // none
   po.progress_s = 60.0;
   po.progress = [](const std::string& line) {
     std::cerr << "[bench] vrt_study_depth: " << line << "\n";

@@ -12,7 +12,21 @@ namespace dem {
 
 namespace {
 constexpr double kSqrt56 = 0.91287092917527685576;  // sqrt(5/6), as contact_models.hpp
+
+/// ConstantTorqueRolling::torque added to t where `roll` (the pair has rolling friction):
+/// q w / |w| with q = -mu_r N r, or zero (still added, as the one-pair path adds it) for a
+/// spin under 1e-12 rad/s. Selects, not branches, so the lane loop stays vectorised.
+inline void addRolling(bool roll, double w0, double w1, double w2, double q, double& t0, double& t1,
+                       double& t2) {
+  const double wn = std::sqrt((w0 * w0 + w1 * w1) + w2 * w2);
+  const bool still = wn < 1e-12;
+  const double a0 = t0 + (still ? 0.0 : q * w0 / wn), a1 = t1 + (still ? 0.0 : q * w1 / wn),
+               a2 = t2 + (still ? 0.0 : q * w2 / wn);
+  t0 = roll ? a0 : t0;
+  t1 = roll ? a1 : t1;
+  t2 = roll ? a2 : t2;
 }
+}  // namespace
 
 // Two builds of the same loop, picked once when the library loads: with AVX2 (4 lanes per
 // instruction) where the CPU has it, else the baseline (2 lanes). Neither fuses a multiply
@@ -86,28 +100,8 @@ void computePairBatch(PairBatch& b, int n, double dt) {
     double tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
     const double mu_r = b.rolling[l];
     const bool roll = mu_r > 0.0;
-    {
-      const double w0 = b.wix[l], w1 = b.wiy[l], w2 = b.wiz[l];
-      const double wn = std::sqrt((w0 * w0 + w1 * w1) + w2 * w2);
-      const double q = -mu_r * load * ri;
-      const bool still = wn < 1e-12;  // the torque is then zero (added, as the one-pair path)
-      const double a0 = still ? 0.0 : q * w0 / wn, a1 = still ? 0.0 : q * w1 / wn,
-                   a2 = still ? 0.0 : q * w2 / wn;
-      ti0 = roll ? ti0 + a0 : ti0;
-      ti1 = roll ? ti1 + a1 : ti1;
-      ti2 = roll ? ti2 + a2 : ti2;
-    }
-    {
-      const double w0 = b.wjx[l], w1 = b.wjy[l], w2 = b.wjz[l];
-      const double wn = std::sqrt((w0 * w0 + w1 * w1) + w2 * w2);
-      const double q = -mu_r * load * rj;
-      const bool still = wn < 1e-12;  // the torque is then zero (added, as the one-pair path)
-      const double a0 = still ? 0.0 : q * w0 / wn, a1 = still ? 0.0 : q * w1 / wn,
-                   a2 = still ? 0.0 : q * w2 / wn;
-      tj0 = roll ? tj0 + a0 : tj0;
-      tj1 = roll ? tj1 + a1 : tj1;
-      tj2 = roll ? tj2 + a2 : tj2;
-    }
+    addRolling(roll, b.wix[l], b.wiy[l], b.wiz[l], -mu_r * load * ri, ti0, ti1, ti2);
+    addRolling(roll, b.wjx[l], b.wjy[l], b.wjz[l], -mu_r * load * rj, tj0, tj1, tj2);
     b.tix[l] = ti0;
     b.tiy[l] = ti1;
     b.tiz[l] = ti2;

@@ -35,6 +35,22 @@ void zeroLane(PairBatch& b, int l) {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+/// Lane 0 of b: two 5 mm spheres of `pp`, 0.1 mm into each other along x, at rest, of
+/// effective mass m_eff.
+void restingContact(PairBatch& b, const PairParameters& pp, double m_eff) {
+  zeroLane(b, 0);
+  b.nx[0] = 1.0;
+  b.overlap[0] = 1e-4;
+  b.r_eff[0] = 2.5e-3;
+  b.m_eff[0] = m_eff;
+  b.ri[0] = b.rj[0] = 0.005;
+  b.e_star[0] = pp.e_star;
+  b.g_star[0] = pp.g_star;
+  b.beta[0] = pp.beta;
+  b.sqrt_st_over_sn[0] = pp.sqrt_st_over_sn;
+  b.friction[0] = pp.friction;
+}
+
 }  // namespace
 
 TEST(PairBatch, ARestingHertzContactPushesWithFourThirdsEStarRootRDToTheThreeHalves) {
@@ -45,17 +61,7 @@ TEST(PairBatch, ARestingHertzContactPushesWithFourThirdsEStarRootRDToTheThreeHal
   const MaterialTable m = soil(0.0);
   const PairParameters& pp = m.pair(0, 0);
   PairBatch b;
-  zeroLane(b, 0);
-  b.nx[0] = 1.0;
-  b.overlap[0] = 1e-4;
-  b.r_eff[0] = 2.5e-3;
-  b.m_eff[0] = 0.5 * 1280.0 * 4.0 / 3.0 * M_PI * std::pow(0.005, 3);
-  b.ri[0] = b.rj[0] = 0.005;
-  b.e_star[0] = pp.e_star;
-  b.g_star[0] = pp.g_star;
-  b.beta[0] = pp.beta;
-  b.sqrt_st_over_sn[0] = pp.sqrt_st_over_sn;
-  b.friction[0] = pp.friction;
+  restingContact(b, pp, 0.5 * 1280.0 * 4.0 / 3.0 * M_PI * std::pow(0.005, 3));
   computePairBatch(b, 1, 1e-5);
   EXPECT_NEAR(b.fx[0], 6.4516, 1e-3);
   EXPECT_EQ(b.fy[0], 0.0);
@@ -72,17 +78,7 @@ TEST(PairBatch, ASlidingContactIsHeldAtMuNAndItsSpringAtWhatTheCapAllows) {
   const MaterialTable m = soil(0.0);
   const PairParameters& pp = m.pair(0, 0);
   PairBatch b;
-  zeroLane(b, 0);
-  b.nx[0] = 1.0;
-  b.overlap[0] = 1e-4;
-  b.r_eff[0] = 2.5e-3;
-  b.m_eff[0] = 1e-3;
-  b.ri[0] = b.rj[0] = 0.005;
-  b.e_star[0] = pp.e_star;
-  b.g_star[0] = pp.g_star;
-  b.beta[0] = pp.beta;
-  b.sqrt_st_over_sn[0] = pp.sqrt_st_over_sn;
-  b.friction[0] = pp.friction;
+  restingContact(b, pp, 1e-3);
   b.xiy[0] = 1e-3;
   computePairBatch(b, 1, 1e-5);
   EXPECT_NEAR(b.fy[0], -3.2258, 1e-3);
