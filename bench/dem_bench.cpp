@@ -414,7 +414,8 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "memory: %zu bytes of particle state per particle, %zu of the pair loop's packed copies "
-      "(plus per neighbour pair 8 bytes of indices, 24 of history and a one-byte flag)\n",
+      "(plus per neighbour pair 8 bytes of indices, 24 of history and a one-byte flag, and 32 "
+      "for the list before, kept for the next rebuild)\n",
       Particles::bytesPerParticle(), sizeof(PairPosition) + sizeof(PairMotion) + sizeof(PairLoad));
   if (!json_path.empty()) std::ofstream(json_path) << out.dump(2) << "\n";
   return 0;

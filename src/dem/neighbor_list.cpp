@@ -41,10 +41,14 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
   x0_ = p.x;
   y0_ = p.y;
   z0_ = p.z;
-  std::vector<std::pair<uint32_t, uint32_t>> old_pairs;
-  std::vector<Vec3> old_shear;
+  // The last list becomes the old one. The buffers keep their memory from build to build, so
+  // a rebuild does not ask the system for fresh pages.
+  std::vector<std::pair<uint32_t, uint32_t>>& old_pairs = old_pairs_;
+  std::vector<Vec3>& old_shear = old_shear_;
   old_pairs.swap(pairs_);
   old_shear.swap(shear_);
+  pairs_.clear();
+  shear_.clear();
   held_.clear();
   if (n < 2) return;
   const double rmax = *std::max_element(p.radius.begin(), p.radius.end());
@@ -93,8 +97,12 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
   const int nx = cellsOver(ox, hx), ny = cellsOver(oy, hy), nz = cellsOver(oz, hz);
   const size_t ncell = static_cast<size_t>(nx) * ny * nz;
   cells_ = ncell;
-  std::vector<uint32_t> cell_of(n);
-  std::vector<int> cx(n), cy(n), cz(n);
+  std::vector<uint32_t>& cell_of = cell_of_;
+  std::vector<int>&cx = cx_, &cy = cy_, &cz = cz_;
+  cell_of.resize(n);
+  cx.resize(n);
+  cy.resize(n);
+  cz.resize(n);
   cell_start_.assign(ncell + 1, 0);
   // x slowest: cells (and a cell-ordered particle array) run along the bin's length.
   auto index = [&](int ix, int iy, int iz) {
@@ -109,7 +117,8 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
   }
   for (size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.assign(n, 0);
-  std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  std::vector<uint32_t>& fill = fill_;
+  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
   const bool masked = frozen && frozen->size() == n;
   std::vector<uint32_t> live(masked ? ncell : 0, 0);  // active particles per cell
@@ -120,17 +129,19 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
   // Each thread lists a contiguous range of i; the ranges are joined in order, so the list
   // is the same on any thread count.
   const int threads = std::max(1, omp_get_max_threads());
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> part(static_cast<size_t>(threads));
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>>& part = part_;
+  if (part.size() < static_cast<size_t>(threads)) part.resize(static_cast<size_t>(threads));
 #pragma omp parallel num_threads(threads)
   {
     const int me = omp_get_thread_num(), nth = omp_get_num_threads();
     const uint32_t i0 = static_cast<uint32_t>(n * static_cast<size_t>(me) / nth);
     const uint32_t i1 = static_cast<uint32_t>(n * static_cast<size_t>(me + 1) / nth);
     std::vector<std::pair<uint32_t, uint32_t>>& out = part[static_cast<size_t>(me)];
+    out.clear();
     out.reserve(static_cast<size_t>(8) * (i1 - i0));
     std::vector<uint32_t> mine;
     for (uint32_t i = i0; i < i1; ++i) {
-      mine.clear();
+      size_t kept = 0;
       const bool i_frozen = masked && (*frozen)[i];
       if (i_frozen) {  // a frozen particle only pairs with active ones: any in reach?
         uint32_t near = 0;
@@ -156,27 +167,35 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
           const int z0 = std::max(0, cz[i] - 1), z1 = std::min(nz - 1, cz[i] + 1);
           const uint32_t b0 = cell_start_[index(jx, jy, z0)],
                          b1 = cell_start_[index(jx, jy, z1) + 1];
+          // Without a branch on the distance: about one candidate in six is kept, in no
+          // order a predictor could learn. Each is written, and kept when in reach.
+          if (mine.size() < kept + (b1 - b0)) mine.resize(2 * (kept + (b1 - b0)));
           for (uint32_t b = b0; b < b1; ++b) {
             const uint32_t j = cell_items_[b];
             if (j <= i || (i_frozen && (*frozen)[j])) continue;
             const double ddx = xi - p.x[j], ddy = yi - p.y[j], ddz = zi - p.z[j];
             const double cut = reach_i + p.radius[j];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) mine.push_back(j);
+            mine[kept] = j;
+            kept += ddx * ddx + ddy * ddy + ddz * ddz < cut * cut;
           }
         }
       }
-      std::sort(mine.begin(), mine.end());
-      for (uint32_t j : mine) out.emplace_back(i, j);
+      std::sort(mine.begin(), mine.begin() + static_cast<long>(kept));
+      for (size_t q = 0; q < kept; ++q) out.emplace_back(i, mine[q]);
     }
   }
   size_t total = 0;
-  for (const auto& v : part) total += v.size();
+  for (int t = 0; t < threads; ++t) total += part[static_cast<size_t>(t)].size();
   pairs_.reserve(total);
-  for (const auto& v : part) pairs_.insert(pairs_.end(), v.begin(), v.end());
+  for (int t = 0; t < threads; ++t) {
+    const auto& v = part[static_cast<size_t>(t)];
+    pairs_.insert(pairs_.end(), v.begin(), v.end());
+  }
   // Carry the contact history over to the pairs that remain (both lists are sorted; each
   // thread merges a range of the new list).
-  shear_.assign(pairs_.size(), Vec3::Zero());
-  held_.assign(pairs_.size(), 0);
+  // Every slot is written below (its old history or zero): no filling first.
+  shear_.resize(pairs_.size());
+  held_.resize(pairs_.size());
   const long np = static_cast<long>(pairs_.size());
 #pragma omp parallel num_threads(threads)
   {
@@ -188,10 +207,10 @@ void NeighborList::build(const Particles& p, const std::vector<uint8_t>* frozen,
           std::lower_bound(old_pairs.begin(), old_pairs.end(), pairs_[k0]) - old_pairs.begin());
       for (size_t k = k0; k < k1; ++k) {
         while (a < old_pairs.size() && old_pairs[a] < pairs_[k]) ++a;
-        if (a < old_pairs.size() && old_pairs[a] == pairs_[k] && !old_shear[a].isZero(0.0)) {
-          shear_[k] = old_shear[a];
-          held_[k] = 1;
-        }
+        const bool kept =
+            a < old_pairs.size() && old_pairs[a] == pairs_[k] && !old_shear[a].isZero(0.0);
+        shear_[k] = kept ? old_shear[a] : Vec3::Zero();
+        held_[k] = kept ? 1 : 0;
       }
     }
   }

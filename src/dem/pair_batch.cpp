@@ -15,16 +15,18 @@ constexpr double kSqrt56 = 0.91287092917527685576;  // sqrt(5/6), as contact_mod
 
 /// ConstantTorqueRolling::torque added to t where `roll` (the pair has rolling friction):
 /// q w / |w| with q = -mu_r N r, or zero (still added, as the one-pair path adds it) for a
-/// spin under 1e-12 rad/s. Selects, not branches, so the lane loop stays vectorised.
-inline void addRolling(bool roll, double w0, double w1, double w2, double q, double& t0, double& t1,
-                       double& t2) {
+/// spin under 1e-12 rad/s. Without rolling friction nothing is added, except on a wall
+/// (`wall`), whose one-contact path adds a zero torque. Selects, not branches, so the lane
+/// loop stays vectorised.
+inline void addRolling(bool roll, bool wall, double w0, double w1, double w2, double q, double& t0,
+                       double& t1, double& t2) {
   const double wn = std::sqrt((w0 * w0 + w1 * w1) + w2 * w2);
   const bool still = wn < 1e-12;
   const double a0 = t0 + (still ? 0.0 : q * w0 / wn), a1 = t1 + (still ? 0.0 : q * w1 / wn),
                a2 = t2 + (still ? 0.0 : q * w2 / wn);
-  t0 = roll ? a0 : t0;
-  t1 = roll ? a1 : t1;
-  t2 = roll ? a2 : t2;
+  t0 = roll ? a0 : (wall ? t0 + 0.0 : t0);
+  t1 = roll ? a1 : (wall ? t1 + 0.0 : t1);
+  t2 = roll ? a2 : (wall ? t2 + 0.0 : t2);
 }
 }  // namespace
 
@@ -93,15 +95,19 @@ void computePairBatch(PairBatch& b, int n, double dt) {
     b.fx[l] = fn0 + ft0;
     b.fy[l] = fn1 + ft1;
     b.fz[l] = fn2 + ft2;
-    // Torques: -r (n x F_t) on each, plus rolling (ConstantTorqueRolling::torque).
+    // Torques: -r (n x F_t) on each, plus rolling (ConstantTorqueRolling::torque). On a wall,
+    // (-r n) x F_t, as wallContact writes it.
     const double c0 = n1 * ft2 - n2 * ft1, c1 = n2 * ft0 - n0 * ft2, c2 = n0 * ft1 - n1 * ft0;
     const double ri = b.ri[l], rj = b.rj[l];
-    double ti0 = -ri * c0, ti1 = -ri * c1, ti2 = -ri * c2;
+    const bool wall = b.wall[l] > 0.0;
+    const double a0 = -ri * n0, a1 = -ri * n1, a2 = -ri * n2;
+    double ti0 = wall ? a1 * ft2 - a2 * ft1 : -ri * c0, ti1 = wall ? a2 * ft0 - a0 * ft2 : -ri * c1,
+           ti2 = wall ? a0 * ft1 - a1 * ft0 : -ri * c2;
     double tj0 = -rj * c0, tj1 = -rj * c1, tj2 = -rj * c2;
     const double mu_r = b.rolling[l];
     const bool roll = mu_r > 0.0;
-    addRolling(roll, b.wix[l], b.wiy[l], b.wiz[l], -mu_r * load * ri, ti0, ti1, ti2);
-    addRolling(roll, b.wjx[l], b.wjy[l], b.wjz[l], -mu_r * load * rj, tj0, tj1, tj2);
+    addRolling(roll, wall, b.wix[l], b.wiy[l], b.wiz[l], -mu_r * load * ri, ti0, ti1, ti2);
+    addRolling(roll, false, b.wjx[l], b.wjy[l], b.wjz[l], -mu_r * load * rj, tj0, tj1, tj2);
     b.tix[l] = ti0;
     b.tiy[l] = ti1;
     b.tiz[l] = ti2;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "agri_machine_stack/dem/simulation.hpp"
+#include "agri_machine_stack/dem/wall_kernel.hpp"
 
 namespace agri_machine_stack {
 namespace dem {
@@ -246,7 +247,10 @@ void Simulation::prepareWallCandidates() {
 }
 
 long Simulation::wallsOfRange(int t) {
-  // The candidates near a wall (prepareWallCandidates), from the pair loop's packed copies.
+  // The candidates near a wall (prepareWallCandidates), from the pair loop's packed copies,
+  // in two passes over each chunk as the pair loop: the overlaps (without a branch), then the
+  // touching ones in lanes (PairBatch), their loads added in candidate order. A wall with
+  // JKR cohesion is computed on its own, in its place.
   const PairPosition* __restrict pos = pair_pos_.data();
   const PairMotion* __restrict motion = pair_motion_.data();
   const int32_t* __restrict species = p_.species.data();
@@ -259,46 +263,86 @@ long Simulation::wallsOfRange(int t) {
   Vec3* __restrict shear = wall_shear_.data();
   uint8_t* __restrict held = wall_held_.data();
   const PlaneWall* walls = walls_.data();
+  const std::pair<uint32_t, uint32_t>* cand = part_.walls.data();
   const size_t nw = walls_.size();
   const double dt = dt_;
+  constexpr size_t kChunk = 256;
+  constexpr int kLanes = PairBatch::kLanes;
+  uint32_t kept[kChunk];
+  double overlap_of[kChunk];
+  PairBatch batch;
+  // One batch's entries, in candidate order: a lane of the batch, or a contact computed on
+  // its own (JKR).
+  struct Entry {
+    size_t slot;
+    uint32_t i;
+    int lane;  ///< -1: on its own
+  };
+  constexpr int kEntries = 2 * kLanes;
+  Entry entry[kEntries];
+  Vec3 alone_f[kEntries], alone_t[kEntries];
   long contacts = 0;
-  for (size_t a = part_.wall_block[t]; a < part_.wall_block[t + 1]; ++a) {
-    const uint32_t i = part_.walls[a].first;
-    const PlaneWall& wall = walls[part_.walls[a].second];
-    const PairPosition& q = pos[i];
-    const double r = q.r;
-    const double dist = (q.x - wall.point.x()) * wall.normal.x() +
-                        (q.y - wall.point.y()) * wall.normal.y() +
-                        (q.z - wall.point.z()) * wall.normal.z();
-    const double overlap = r - dist;
-    const size_t slot = i * nw + part_.walls[a].second;
-    if (overlap <= 0.0) {
-      if (held[slot]) {
+  for (size_t a0 = part_.wall_block[t]; a0 < part_.wall_block[t + 1]; a0 += kChunk) {
+    const size_t a1 = std::min(part_.wall_block[t + 1], a0 + kChunk);
+    size_t m = 0;
+    for (size_t a = a0; a < a1; ++a) {
+      const PairPosition& q = pos[cand[a].first];
+      const PlaneWall& wall = walls[cand[a].second];
+      const double dist = (q.x - wall.point.x()) * wall.normal.x() +
+                          (q.y - wall.point.y()) * wall.normal.y() +
+                          (q.z - wall.point.z()) * wall.normal.z();
+      const double overlap = q.r - dist;
+      const bool touching = !(overlap <= 0.0);
+      kept[m] = static_cast<uint32_t>(a - a0);
+      overlap_of[m] = overlap;
+      m += touching;
+      const size_t slot = cand[a].first * nw + cand[a].second;
+      if (held[slot] & !touching) {
         shear[slot].setZero();
         held[slot] = 0;
       }
-      continue;
     }
-    held[slot] = 1;
-    const PairMotion& m = motion[i];
-    ContactInput c;
-    c.normal = wall.normal;
-    c.overlap = overlap;
-    c.r_eff = r;
-    c.m_eff = m.mass;
-    const Vec3 wi(m.wx, m.wy, m.wz);
-    c.v_rel = Vec3(m.vx, m.vy, m.vz) - wall.velocity + wi.cross(-r * c.normal);
-    const PairParameters& pp = mat_.pair(species[i], wall.species);
-    const ContactForce f = hertzMindlin(pp, c, dt, shear[slot]);
-    const Vec3 torque = (-r * c.normal).cross(f.tangential) +
-                        ConstantTorqueRolling::torque(pp, f.normal_load, r, wi);
-    fx[i] += f.force.x();
-    fy[i] += f.force.y();
-    fz[i] += f.force.z();
-    tx[i] += torque.x();
-    ty[i] += torque.y();
-    tz[i] += torque.z();
-    ++contacts;
+    contacts += static_cast<long>(m);
+    for (size_t e = 0; e < m;) {
+      int lanes = 0, entries = 0;
+      for (; e < m && lanes < kLanes && entries < kEntries; ++e, ++entries) {
+        Entry& en = entry[entries];
+        en.i = cand[a0 + kept[e]].first;
+        const PlaneWall& wall = walls[cand[a0 + kept[e]].second];
+        en.slot = en.i * nw + cand[a0 + kept[e]].second;
+        held[en.slot] = 1;
+        const PairParameters& pp = mat_.pair(species[en.i], wall.species);
+        if (pp.surface_energy > 0.0) {
+          en.lane = -1;
+          wallContact(pp, wall.normal, wall.velocity, pos[en.i], motion[en.i], overlap_of[e], dt,
+                      shear[en.slot], alone_f[entries], alone_t[entries]);
+        } else {
+          en.lane = lanes;
+          gatherWall(batch, lanes++, pp, wall.normal, wall.velocity, pos[en.i], motion[en.i],
+                     overlap_of[e], shear[en.slot]);
+        }
+      }
+      computePairBatch(batch, lanes, dt);
+      for (int q = 0; q < entries; ++q) {
+        const Entry& en = entry[q];
+        const int l = en.lane;
+        Vec3 f, torque;
+        if (l >= 0) {
+          shear[en.slot] = Vec3(batch.xix[l], batch.xiy[l], batch.xiz[l]);
+          f = Vec3(batch.fx[l], batch.fy[l], batch.fz[l]);
+          torque = Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
+        } else {
+          f = alone_f[q];
+          torque = alone_t[q];
+        }
+        fx[en.i] += f.x();
+        fy[en.i] += f.y();
+        fz[en.i] += f.z();
+        tx[en.i] += torque.x();
+        ty[en.i] += torque.y();
+        tz[en.i] += torque.z();
+      }
+    }
   }
   return contacts;
 }
@@ -362,11 +406,16 @@ long Simulation::forcesOfRange(int t) {
       }
       // Branch-free: each pair is written and kept when in reach; one whose history is held
       // and that is now out of reach (rare) lets it go.
-      const double d2 = kernel.reachable(pairs[k].first, pairs[k].second);
-      const bool in_reach = d2 > 0.0;
+      double d2;
+      const uint32_t j = pairs[k].second;
+      const bool in_reach = kernel.inReach(pairs[k].first, j, d2);
       nk[m] = static_cast<uint32_t>(k);
       nd[m] = d2;
       m += in_reach;
+      // j's motion and sums are read by the contacts pass below: ask for them now, so they
+      // arrive while the distance test goes on (i's rows are read in order).
+      __builtin_prefetch(kernel.motion + j);
+      __builtin_prefetch(load + j, 1);
       if (held[k] & !in_reach) kernel.forget(k);
     }
     // The contacts in lanes (PairBatch): each batch gathers up to kLanes plain-Hertz

@@ -1,7 +1,8 @@
 // PairBatch (the pair loop's contacts in lanes): closed forms worked by hand, and the same
 // bits as the one-pair path (PairKernel::contact) over contacts of every kind: resting,
 // approaching, sticking, slipping, with a history to turn into the tangent plane, with and
-// without rolling friction, and a particle that does not spin.
+// without rolling friction, and a particle that does not spin. The same for a particle on a
+// plane wall (wall_kernel.hpp), against its one-contact path and a hand-worked case.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "agri_machine_stack/dem/pair_batch.hpp"
 #include "agri_machine_stack/dem/pair_kernel.hpp"
+#include "agri_machine_stack/dem/wall_kernel.hpp"
 
 using namespace agri_machine_stack::dem;
 
@@ -29,7 +31,7 @@ void zeroLane(PairBatch& b, int l) {
   for (double* a : {b.nx,       b.ny,      b.nz,  b.overlap, b.r_eff,  b.m_eff, b.vx,
                     b.vy,       b.vz,      b.ri,  b.rj,      b.wix,    b.wiy,   b.wiz,
                     b.wjx,      b.wjy,     b.wjz, b.e_star,  b.g_star, b.beta,  b.sqrt_st_over_sn,
-                    b.friction, b.rolling, b.xix, b.xiy,     b.xiz})
+                    b.friction, b.rolling, b.xix, b.xiy,     b.xiz,    b.wall})
     a[l] = 0.0;
 }
 
@@ -163,6 +165,88 @@ TEST(PairBatch, EveryLaneGivesTheBitsOfTheOnePairPath) {
           EXPECT_TRUE(sameBits(got[c], want[c]))
               << "mu_r " << mu_r << ", pair " << k + l << ", component " << c << ": " << got[c]
               << " against " << want[c];
+      }
+      k += lanes;
+      fill = fill % PairBatch::kLanes + 1;
+    }
+  }
+}
+
+TEST(PairBatch, AParticleSlidingOnAWallIsHeldAtMuNAndTurnedByItAndByRollingFriction) {
+  // A 5 mm sphere of the soil 0.1 mm into a floor (n = +z) of the same soil, at rest, its
+  // tangential spring stretched 1 mm along +x, spinning at 10 rad/s about +y. R* = r = 5 mm,
+  // m* = m. N = 4/3 E* sqrt(r d) d = 4/3 x 9.6774e7 x 7.0711e-4 x 1e-4 = 9.1239 N. The spring
+  // alone would pull far beyond mu N, so F_t = -mu N x = -4.5620 N along x. Torque:
+  // (-r n) x F_t = (-0.005 z) x (-4.5620 x) = +0.022810 y; rolling: -mu_r N r w/|w| =
+  // -0.3 x 9.1239 x 0.005 y = -0.013686 y. In all +0.009124 N m about y.
+  const MaterialTable m = soil(0.3);
+  const PairParameters& pp = m.pair(0, 0);
+  const PairPosition q{0.0, 0.0, 0.0049, 0.005};
+  const PairMotion mo{0.0, 0.0, 0.0, 0.0, 10.0, 0.0, 1e-3, 0.0};
+  PairBatch b;
+  zeroLane(b, 0);
+  gatherWall(b, 0, pp, Vec3::UnitZ(), Vec3::Zero(), q, mo, 1e-4, Vec3(1e-3, 0.0, 0.0));
+  computePairBatch(b, 1, 1e-5);
+  EXPECT_NEAR(b.fz[0], 9.1239, 1e-3);
+  EXPECT_NEAR(b.fx[0], -4.5620, 1e-3);
+  EXPECT_NEAR(b.fy[0], 0.0, 1e-12);
+  EXPECT_NEAR(b.tiy[0], 0.009124, 1e-5);
+  EXPECT_NEAR(b.tix[0], 0.0, 1e-12);
+  EXPECT_NEAR(b.tiz[0], 0.0, 1e-12);
+}
+
+TEST(PairBatch, EveryWallLaneGivesTheBitsOfTheOneContactPath) {
+  // 300 random particles on walls of random normal and velocity, each through wallContact
+  // and through a lane, the batches filled 1 to 8 lanes deep, with some pairs between them.
+  for (const double mu_r : {0.0, 0.3}) {
+    const MaterialTable m = soil(mu_r);
+    const PairParameters& pp = m.pair(0, 0);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int fill = 1;
+    for (int k = 0; k < 300;) {
+      PairBatch b;
+      const int lanes = std::min(fill, 300 - k);
+      struct Case {
+        Vec3 n, vw, xi;
+        PairPosition q;
+        PairMotion mo;
+        double overlap;
+      };
+      std::vector<Case> cases(static_cast<size_t>(lanes));
+      for (int l = 0; l < lanes; ++l) {
+        Case& c = cases[static_cast<size_t>(l)];
+        c.n = Vec3(u(rng), u(rng), u(rng)).normalized();
+        c.vw = (k + l) % 4 == 0 ? Vec3::Zero() : Vec3(u(rng), u(rng), u(rng));
+        const double r = 0.0045 + 0.001 * (0.5 + 0.5 * u(rng));
+        c.q = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng), r};
+        const double w = (k + l) % 10 == 0 ? 0.0 : 20.0;  // some do not spin
+        c.mo = {u(rng),
+                u(rng),
+                u(rng),
+                w * u(rng),
+                w * u(rng),
+                w * u(rng),
+                1280.0 * 4.0 / 3.0 * M_PI * r * r * r,
+                0.0};
+        c.overlap = 0.02 * r * (0.5 + 0.5 * u(rng)) + 1e-9;
+        const double h = (k + l) % 3 == 0 ? 0.0 : ((k + l) % 3 == 1 ? 1e-6 : 1e-3);
+        c.xi = Vec3(h * u(rng), h * u(rng), h * u(rng));
+        gatherWall(b, l, pp, c.n, c.vw, c.q, c.mo, c.overlap, c.xi);
+      }
+      computePairBatch(b, lanes, 1e-5);
+      for (int l = 0; l < lanes; ++l) {
+        Case& c = cases[static_cast<size_t>(l)];
+        Vec3 f, t;
+        wallContact(pp, c.n, c.vw, c.q, c.mo, c.overlap, 1e-5, c.xi, f, t);
+        const double got[] = {b.fx[l],  b.fy[l],  b.fz[l],  b.tix[l], b.tiy[l],
+                              b.tiz[l], b.xix[l], b.xiy[l], b.xiz[l]};
+        const double want[] = {f.x(), f.y(),    f.z(),    t.x(),   t.y(),
+                               t.z(), c.xi.x(), c.xi.y(), c.xi.z()};
+        for (int q = 0; q < 9; ++q)
+          EXPECT_TRUE(sameBits(got[q], want[q]))
+              << "mu_r " << mu_r << ", contact " << k + l << ", component " << q << ": " << got[q]
+              << " against " << want[q];
       }
       k += lanes;
       fill = fill % PairBatch::kLanes + 1;

@@ -63,6 +63,12 @@ class NeighborList {
   std::vector<uint8_t> held_;
   std::vector<double> x0_, y0_, z0_;
   std::vector<uint32_t> cell_start_, cell_items_;
+  // Scratch kept from build to build, so a rebuild reuses its memory.
+  std::vector<std::pair<uint32_t, uint32_t>> old_pairs_;
+  std::vector<Vec3> old_shear_;
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> part_;
+  std::vector<uint32_t> cell_of_, fill_;
+  std::vector<int> cx_, cy_, cz_;
   long builds_ = 0, capped_builds_ = 0;
   size_t cells_ = 0;
 };

@@ -4,7 +4,8 @@
 // are then added to the particles in pair order. Each lane does exactly the operations of
 // PairKernel::contact, in the same order (no fused multiply-add), so the results are the
 // same bits as the one-pair-at-a-time path, on any CPU. Plain Hertz only: a pair with JKR
-// cohesion takes the one-pair path. ROS-free.
+// cohesion takes the one-pair path. A lane may also hold a particle's contact with a plane
+// wall (wall_kernel.hpp), with the same bits as the one-contact path there. ROS-free.
 #pragma once
 
 #include <cstddef>
@@ -26,6 +27,9 @@ struct PairBatch {
   alignas(64) double e_star[kLanes], g_star[kLanes], beta[kLanes], sqrt_st_over_sn[kLanes];
   alignas(64) double friction[kLanes], rolling[kLanes];
   alignas(64) double xix[kLanes], xiy[kLanes], xiz[kLanes];
+  // 1 where the lane is a particle on a wall (j is the wall: r_j and w_j are 0, and the torque
+  // on i is computed as wallContact computes it), 0 for a particle pair.
+  alignas(64) double wall[kLanes];
   // Out: the force on i (-f on j) and the torques on i and j.
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes];
   alignas(64) double tix[kLanes], tiy[kLanes], tiz[kLanes];

@@ -117,6 +117,7 @@ struct PairKernel {
     bt.xix[l] = xi.x();
     bt.xiy[l] = xi.y();
     bt.xiz[l] = xi.z();
+    bt.wall[l] = 0.0;
   }
 
   /// The contact of touching pair k (touches() said so), one pair at a time.
@@ -150,15 +151,22 @@ struct PairKernel {
     return true;
   }
 
-  /// The squared distance of pair (i, j) when it may touch (> 0 and within r_i + r_j +
-  /// range), else 0.
-  AMS_DEM_INLINE double reachable(uint32_t i, uint32_t j) const {
+  /// Pair (i, j) may touch (its squared distance d2 is > 0 and within r_i + r_j + range).
+  /// Without a branch: about half the listed pairs are in reach, in no order a predictor
+  /// could learn.
+  AMS_DEM_INLINE bool inReach(uint32_t i, uint32_t j, double& d2) const {
     const PairPosition& a = pos[i];
     const PairPosition& b = pos[j];
     const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-    const double d2 = dx * dx + dy * dy + dz * dz;
+    d2 = dx * dx + dy * dy + dz * dz;
     const double reach = a.r + b.r + range;
-    return d2 < reach * reach ? d2 : 0.0;
+    return (d2 < reach * reach) & (d2 > 0.0);
+  }
+
+  /// The squared distance of pair (i, j) when it may touch, else 0.
+  AMS_DEM_INLINE double reachable(uint32_t i, uint32_t j) const {
+    double d2;
+    return inReach(i, j, d2) ? d2 : 0.0;
   }
 
   /// Pair k is apart: its history goes (one byte read while it stays apart).
