@@ -97,8 +97,15 @@ void Simulation::bondForces() {
   const PairPosition* __restrict pos = pair_pos_.data();
   const PairMotion* __restrict motion = pair_motion_.data();
   const double dt = dt_;
+  // j's rows are far from i's (i's come in order): ask for them a few bonds ahead.
+  constexpr long kAhead = 8;
 #pragma omp parallel for schedule(static)
   for (long q = 0; q < nb; ++q) {
+    if (q + kAhead < nb) {
+      const uint32_t ja = bonds[static_cast<size_t>(q + kAhead)].j;
+      __builtin_prefetch(pos + ja);
+      __builtin_prefetch(motion + ja);
+    }
     Bond& b = bonds[static_cast<size_t>(q)];
     BondLoad& out = bond_out_[static_cast<size_t>(q)];
     out.active = false;
@@ -127,13 +134,23 @@ void Simulation::bondForces() {
   const Topology::BondsOfParticles& of = topo_.bondsOfParticles(p_.size());
   const BondLoad* __restrict loads = bond_out_.data();
   const long n = static_cast<long>(p_.size());
+  const uint32_t* __restrict list = of.list.data();
+  const uint32_t n_list = static_cast<uint32_t>(of.list.size());
+  // The loads of a particle's bonds lie all over the array (a bond is stored once, for both
+  // its ends): ask for the one a few entries ahead while this one is added.
+  constexpr uint32_t kAheadLoads = 8;
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < n; ++k) {
     const size_t i = static_cast<size_t>(k);
     for (uint32_t e = of.start[i]; e < of.start[i + 1]; ++e) {
-      const BondLoad& out = loads[of.list[e] >> 1];
+      if (e + kAheadLoads < n_list) {
+        const char* ahead = reinterpret_cast<const char*>(loads + (list[e + kAheadLoads] >> 1));
+        __builtin_prefetch(ahead);  // a load is 80 bytes: both its cache lines
+        __builtin_prefetch(ahead + sizeof(BondLoad) - 1);
+      }
+      const BondLoad& out = loads[list[e] >> 1];
       if (!out.active) continue;
-      if ((of.list[e] & 1u) == 0) {
+      if ((list[e] & 1u) == 0) {
         p_.addForce(i, out.force);
         p_.addTorque(i, out.torque_i);
       } else {
