@@ -324,9 +324,10 @@ long Simulation::wallsOfRange(int t) {
       int lanes = 0, entries = 0;
       for (; e < m && lanes < kLanes && entries < kEntries; ++e, ++entries) {
         Entry& en = entry[entries];
-        en.i = cand[a0 + kept[e]].first;
-        const PlaneWall& wall = walls[cand[a0 + kept[e]].second];
-        en.slot = en.i * nw + cand[a0 + kept[e]].second;
+        const std::pair<uint32_t, uint32_t>& cw = cand[a0 + kept[e]];
+        en.i = cw.first;
+        const PlaneWall& wall = walls[cw.second];
+        en.slot = en.i * nw + cw.second;
         held[en.slot] = 1;
         const PairParameters& pp = mat_.pair(species[en.i], wall.species);
         if (pp.surface_energy > 0.0) {

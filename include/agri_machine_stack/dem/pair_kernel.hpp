@@ -35,6 +35,16 @@ struct alignas(64) PairLoad {
 void packPairData(const Particles& p, std::vector<PairPosition>& pos,
                   std::vector<PairMotion>& motion);
 
+/// Lane l of bt gets a contact's parameters (pair or wall).
+AMS_DEM_INLINE void setLaneParameters(PairBatch& bt, int l, const PairParameters& pp) {
+  bt.e_star[l] = pp.e_star;
+  bt.g_star[l] = pp.g_star;
+  bt.beta[l] = pp.beta;
+  bt.sqrt_st_over_sn[l] = pp.sqrt_st_over_sn;
+  bt.friction[l] = pp.friction;
+  bt.rolling[l] = pp.rolling_friction;
+}
+
 struct PairKernel {
   const PairPosition* __restrict pos;
   const PairMotion* __restrict motion;
@@ -107,12 +117,7 @@ struct PairKernel {
     bt.wjx[l] = wj.x();
     bt.wjy[l] = wj.y();
     bt.wjz[l] = wj.z();
-    bt.e_star[l] = pp.e_star;
-    bt.g_star[l] = pp.g_star;
-    bt.beta[l] = pp.beta;
-    bt.sqrt_st_over_sn[l] = pp.sqrt_st_over_sn;
-    bt.friction[l] = pp.friction;
-    bt.rolling[l] = pp.rolling_friction;
+    setLaneParameters(bt, l, pp);
     const Vec3& xi = shear[k];
     bt.xix[l] = xi.x();
     bt.xiy[l] = xi.y();

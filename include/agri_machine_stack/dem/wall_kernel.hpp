@@ -58,12 +58,7 @@ AMS_DEM_INLINE void gatherWall(PairBatch& bt, int l, const PairParameters& pp, c
   bt.wiy[l] = m.wy;
   bt.wiz[l] = m.wz;
   bt.wjx[l] = bt.wjy[l] = bt.wjz[l] = 0.0;
-  bt.e_star[l] = pp.e_star;
-  bt.g_star[l] = pp.g_star;
-  bt.beta[l] = pp.beta;
-  bt.sqrt_st_over_sn[l] = pp.sqrt_st_over_sn;
-  bt.friction[l] = pp.friction;
-  bt.rolling[l] = pp.rolling_friction;
+  setLaneParameters(bt, l, pp);
   bt.xix[l] = xi.x();
   bt.xiy[l] = xi.y();
   bt.xiz[l] = xi.z();
