@@ -22,83 +22,115 @@
   </link>
   <joint name="rotor_cult_joint" type="continuous"><parent link="implement"/><child link="rotor_cult"/><origin xyz="0 0 0.227" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
   <link name="blade_cult_0">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_0_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_0"/><origin xyz="0.227 0.2175 0" rpy="-1.570796326795 0 0"/></joint>
+  <joint name="blade_cult_0_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_0"/><origin xyz="0.227 0.172839745962 0" rpy="-1.570796326795 0 0"/></joint>
   <link name="blade_cult_1">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_1_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_1"/><origin xyz="0 0.2175 -0.227" rpy="0 1.570796326795 1.570796326795"/></joint>
+  <joint name="blade_cult_1_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_1"/><origin xyz="0 0.172839745962 -0.227" rpy="0 1.570796326795 1.570796326795"/></joint>
   <link name="blade_cult_2">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_2_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_2"/><origin xyz="-0.227 0.2175 0" rpy="1.570796326795 0 3.14159265359"/></joint>
+  <joint name="blade_cult_2_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_2"/><origin xyz="-0.227 0.172839745962 0" rpy="1.570796326795 0 3.14159265359"/></joint>
   <link name="blade_cult_3">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_3_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_3"/><origin xyz="0 0.2175 0.227" rpy="0 -1.570796326795 -1.570796326795"/></joint>
+  <joint name="blade_cult_3_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_3"/><origin xyz="0 0.172839745962 0.227" rpy="0 -1.570796326795 -1.570796326795"/></joint>
   <link name="blade_cult_4">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_4_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_4"/><origin xyz="0.20972065388 0.055 -0.086869139147" rpy="-1.570796326795 0.392699081699 0"/></joint>
   <link name="blade_cult_5">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_5_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_5"/><origin xyz="-0.086869139147 0.055 -0.20972065388" rpy="1.570796326795 1.178097245096 3.14159265359"/></joint>
   <link name="blade_cult_6">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_6_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_6"/><origin xyz="-0.20972065388 0.055 0.086869139147" rpy="1.570796326795 -0.392699081699 -3.14159265359"/></joint>
   <link name="blade_cult_7">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_7_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_7"/><origin xyz="0.086869139147 0.055 0.20972065388" rpy="-1.570796326795 -1.178097245096 0"/></joint>
   <link name="blade_cult_8">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_8_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_8"/><origin xyz="0.160513239329 -0.055 -0.160513239329" rpy="-1.570796326795 0.785398163397 0"/></joint>
   <link name="blade_cult_9">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_9_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_9"/><origin xyz="-0.160513239329 -0.055 -0.160513239329" rpy="1.570796326795 0.785398163397 3.14159265359"/></joint>
   <link name="blade_cult_10">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_10_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_10"/><origin xyz="-0.160513239329 -0.055 0.160513239329" rpy="1.570796326795 -0.785398163397 -3.14159265359"/></joint>
   <link name="blade_cult_11">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
   <joint name="blade_cult_11_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_11"/><origin xyz="0.160513239329 -0.055 0.160513239329" rpy="-1.570796326795 -0.785398163397 0"/></joint>
   <link name="blade_cult_12">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_12_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_12"/><origin xyz="0.086869139147 -0.2175 -0.20972065388" rpy="-1.570796326795 1.178097245096 0"/></joint>
+  <joint name="blade_cult_12_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_12"/><origin xyz="0.086869139147 -0.172839745962 -0.20972065388" rpy="-1.570796326795 1.178097245096 0"/></joint>
   <link name="blade_cult_13">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_13_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_13"/><origin xyz="-0.20972065388 -0.2175 -0.086869139147" rpy="1.570796326795 0.392699081699 3.14159265359"/></joint>
+  <joint name="blade_cult_13_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_13"/><origin xyz="-0.20972065388 -0.172839745962 -0.086869139147" rpy="1.570796326795 0.392699081699 3.14159265359"/></joint>
   <link name="blade_cult_14">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 0.0235" rpy="0 -0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_14_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_14"/><origin xyz="-0.086869139147 -0.2175 0.20972065388" rpy="1.570796326795 -1.178097245096 -3.14159265359"/></joint>
+  <joint name="blade_cult_14_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_14"/><origin xyz="-0.086869139147 -0.172839745962 0.20972065388" rpy="1.570796326795 -1.178097245096 -3.14159265359"/></joint>
   <link name="blade_cult_15">
-    <visual><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
-    <collision><origin xyz="-0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.128810889132 0 -0.006" rpy="0 0 0"/><geometry><box size="0.126378221735 0.01 0.02"/></geometry></collision>
+    <visual><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry><material name="red"/></visual>
+    <collision><origin xyz="-0.035310889132 0 -0.0235" rpy="0 0.523598775598 0"/><geometry><box size="0.07 0.01 0.02"/></geometry></collision>
   </link>
-  <joint name="blade_cult_15_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_15"/><origin xyz="0.20972065388 -0.2175 0.086869139147" rpy="-1.570796326795 -0.392699081699 0"/></joint>
+  <joint name="blade_cult_15_joint" type="fixed"><parent link="rotor_cult"/><child link="blade_cult_15"/><origin xyz="0.20972065388 -0.172839745962 0.086869139147" rpy="-1.570796326795 -0.392699081699 0"/></joint>
 </robot>

@@ -114,7 +114,8 @@ def wheel(u, name, parent, origin, radius, width, material="black"):
 def rotor(u, rid, parent, origin, axis, blades, hub_radius, hub_length, blade_geom,
           blade_geom_origin=(0, 0, 0)):
     """A powered rotor; blades = list of (radius, phase_rad, axial_offset). blade_geom is one
-    geometry placed at blade_geom_origin, or a list of (geometry, origin, rpy) parts."""
+    geometry placed at blade_geom_origin, a list of (geometry, origin, rpy) parts, or a function
+    of the blade's index giving such a list (blades that differ, e.g. bent left and right)."""
     link = f"rotor_{rid}"
     vertical = abs(axis[2]) > 0.5
     hub_rpy = (0, 0, 0) if vertical else (math.pi / 2, 0, 0)
@@ -136,7 +137,9 @@ def rotor(u, rid, parent, origin, axis, blades, hub_radius, hub_length, blade_ge
         tangential = [a[1] * radial[2] - a[2] * radial[1], a[2] * radial[0] - a[0] * radial[2],
                       a[0] * radial[1] - a[1] * radial[0]]
         name = f"blade_{rid}_{k}"
-        if isinstance(blade_geom, list):
+        if callable(blade_geom):
+            u.link(name, parts=blade_geom(k), material="red", collision=True)
+        elif isinstance(blade_geom, list):
             u.link(name, parts=blade_geom, material="red", collision=True)
         else:
             u.link(name, blade_geom, origin=blade_geom_origin, material="red", collision=True)
@@ -303,14 +306,52 @@ def plow():
 
 # ----------------------------------------------------------------------------------------
 # CULT powered potato cultivator rotor (Lü et al. 2017): 4 discs x 4 knives, R = 227 mm, 90 deg
-# between the knives of a disc, inner discs 110 mm apart, outer width 445 mm.
-# CHOSEN: outer discs at +/-217.5 mm (knife 10 mm thick inside the 445 mm width), and a
-# 22.5 deg stagger from disc to disc so that one knife enters the soil at a time.
-# Knife (Lü et al. 2017 §3.2): a straight 10 mm thick chisel whose 70 mm edge runs radially inwards from
-# the tip at R (the edge length l of eq 8, spanning R - l to R); CHOSEN: 20 mm wide along the
-# axis, and straight (the 150 deg bend is not modelled).
-CULT = dict(radius=0.227, discs_y=(0.2175, 0.055, -0.055, -0.2175), knives_per_disc=4,
-            stagger_deg=22.5, hitch_ahead=0.60, edge=0.07, thickness=0.01, width=0.02)
+# between the knives of a disc, inner discs 110 mm apart, outer width 445 mm, lateral knife
+# spacing 12 mm, roll (hub) diameter 70 mm.
+# Knife (Lü et al. 2017 §3.2): a chisel 10 mm thick with a 70 mm edge (the edge length l of
+# eq 8) and a bend angle theta1 = 150 deg. CHOSEN reading of the bend, as the study draws no
+# knife: an L-shaped knife, as the bent blades of rotary tillers are, whose edge part is bent
+# sideways out of the disc plane by 180 - theta1 = 30 deg; the knives of a disc alternate left
+# and right, their shanks either side of the disc with mid-planes 12 mm apart (the lateral
+# knife spacing). So each disc works a band 2 x (6 + 70 sin 30 + 10 cos 30) = 99.3 mm wide,
+# about the 445 / 4 mm slice of eq (8). CHOSEN: 20 mm wide (along the axis where straight); the
+# shank runs radially from the hub to the bend; the edge part's outer corner lies on R. The
+# outer discs sit so that their outer knives end at the 445 mm width; a 22.5 deg stagger from
+# disc to disc lets one knife enter the soil at a time (CHOSEN).
+CULT = dict(radius=0.227, inner_disc_gap=0.11, outer_width=0.445, knives_per_disc=4,
+            stagger_deg=22.5, hitch_ahead=0.60, edge=0.07, thickness=0.01, width=0.02,
+            bend_deg=150.0, knife_spacing=0.012, hub_radius=0.035)
+
+
+def cult_knife_reach(c):
+    """How far a knife reaches along the axis from its disc plane (m)."""
+    beta = math.radians(180.0 - c["bend_deg"])
+    return (0.5 * c["knife_spacing"] + c["edge"] * math.sin(beta)
+            + 0.5 * c["width"] * math.cos(beta))
+
+
+def cult_discs_y(c):
+    outer = 0.5 * c["outer_width"] - cult_knife_reach(c)
+    inner = 0.5 * c["inner_disc_gap"]
+    return (outer, inner, -inner, -outer)
+
+
+def cult_knife(c, k):
+    """Knife k of a disc as (box, origin, rpy) parts in the blade frame (origin on the disc
+    plane at the tip radius R, x radially out, y along the motion, z along the rotor axis):
+    the shank on its side of the disc, then the edge part bent 30 deg to that side."""
+    R, l, t, w = c["radius"], c["edge"], c["thickness"], c["width"]
+    beta = math.radians(180.0 - c["bend_deg"])
+    s = 1.0 if k % 2 == 0 else -1.0
+    zm = s * 0.5 * c["knife_spacing"]
+    # The edge part: its outer corner on x = 0 (radius R), its inner end on the shank's plane.
+    cx = -0.5 * l * math.cos(beta) - 0.5 * w * math.sin(beta)
+    cz = zm + s * 0.5 * l * math.sin(beta)
+    edge_part = (box(l, t, w), (cx, 0.0, cz), (0.0, -s * beta, 0.0))
+    bend_x = cx - 0.5 * l * math.cos(beta)
+    shank_len = bend_x - (c["hub_radius"] - R)
+    shank = (box(shank_len, t, w), (bend_x - 0.5 * shank_len, 0.0, zm), (0.0, 0.0, 0.0))
+    return [shank, edge_part]
 
 
 def cult():
@@ -318,12 +359,12 @@ def cult():
     u = Urdf("cult", "implement", "CULT powered potato cultivator rotor (Lü et al. 2017)")
     implement_base(u, box(0.6, 0.6, 0.1), "yellow", (0, 0, 0.55), (c["hitch_ahead"], 0, 0.5))
     blades = []
-    for d, y in enumerate(c["discs_y"]):
+    for d, y in enumerate(cult_discs_y(c)):
         for k in range(c["knives_per_disc"]):
             phase = math.radians(d * c["stagger_deg"]) + k * 2 * math.pi / c["knives_per_disc"]
             blades.append((c["radius"], phase, y))
-    rotor(u, "cult", "implement", (0, 0, c["radius"]), (0, 1, 0), blades, 0.035, 0.45,
-          box(c["edge"], c["thickness"], c["width"]), blade_geom_origin=(-c["edge"] / 2, 0, 0))
+    rotor(u, "cult", "implement", (0, 0, c["radius"]), (0, 1, 0), blades, c["hub_radius"], 0.45,
+          lambda k: cult_knife(c, k % c["knives_per_disc"]))
     u.write("cult.urdf")
 
 

@@ -8,8 +8,8 @@
 # spec gives no CULT DEM soil), bonded as materials_cult.yaml says (strengths calibrated by a
 # virtual direct shear test to the heavy clay's shear strength [sigma] = 166 kPa and by a
 # virtual direct tension test to [sigma] / 3, a saturated clay's ratio); the
-# knives are the URDF's straight 70 x 10 x 20 mm chisels whose edge ends at R (the 150 deg
-# bend is not modelled); a fixed time step of 30 us, under half the bonded soil's stable step
+# knives are the URDF's L-shaped chisels (the 70 mm edge bent 30 deg sideways, to alternate
+# sides: a CHOSEN reading of the study's 150 deg bend, urdf/generate.py); a fixed time step of 30 us, under half the bonded soil's stable step
 # (6.6-7.0e-5 s in its samples: docs/dem_engine.md, "Bonds"; the runs in bench/README.md before that rule used 40 us).
 # Porosities CHOSEN: the PLOW clay pours to about 0.41 (tilled 0.42: as poured; pan 0.40:
 # compacted); the CULT study prints none.

@@ -7,7 +7,8 @@
 # DEM soil), bonded as materials_cult.yaml says (strengths calibrated by a virtual direct
 # shear test to the heavy clay's shear strength [sigma] = 166 kPa and by a virtual direct
 # tension test to [sigma] / 3, a saturated clay's ratio); the knives are the URDF's
-# straight 70 x 10 x 20 mm chisels whose edge ends at R (the 150 deg bend is not modelled); a
+# L-shaped chisels (the 70 mm edge bent 30 deg sideways, to alternate sides: a CHOSEN reading of
+# the study's 150 deg bend, urdf/generate.py); a
 # fixed time step of 30 us, under half the bonded soil's stable step (docs/dem_engine.md,
 # "Bonds"). Porosities CHOSEN (the CULT study prints none): the tilled layer as this 200 mm
 # layer of the PLOW clay pours (0.445; asked 0.42 it was compacted to 0.399, past the asked

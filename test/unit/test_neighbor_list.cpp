@@ -75,6 +75,11 @@ TEST(NeighborList, TheSameListAndHistoryOnAnyThreadCount) {
   };
   auto one = build(1), two = build(2);
   ASSERT_EQ(one->pairs(), two->pairs());
+  // The build's own arrays too: the cell order (the particle reordering follows it) and the
+  // positions it keeps for the displacement check.
+  EXPECT_EQ(one->cellOrder(), two->cellOrder());
+  EXPECT_EQ(one->x0(), p.x);
+  EXPECT_EQ(two->z0(), p.z);
   Particles before = p;
   for (size_t i = 0; i < p.size(); ++i) p.z[i] += 2e-4 * std::sin(static_cast<double>(i));
   omp_set_num_threads(1);

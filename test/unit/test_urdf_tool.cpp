@@ -1,13 +1,17 @@
 // DEM tools from URDF collision geometry (issue: DEM engine): boxes, cylinders and STL
 // meshes with their origins; a rotor with its blades from the shipped VRT URDF, checked
 // against the study's R = 0.10 m tip radius, 20 mm thickness and 230 mm edge at a 45 deg
-// slide-cut angle; the error paths.
+// slide-cut angle; the CULT knives bent to alternate sides, against spec 1.2 and 1.4 by
+// hand; the error paths.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "agri_machine_stack/dem/species.hpp"
 #include "agri_machine_stack/dem/urdf_tool.hpp"
@@ -159,7 +163,7 @@ TEST(UrdfTool, ErrorsNameTheLinkAndTheProblem) {
   EXPECT_THROW(urdfCollisionMesh("/nonexistent.urdf", "x", {}), DemError);
 }
 
-TEST(UrdfTool, CultKnivesAre70mmEdgesEndingAtTheTipRadius) {
+TEST(UrdfTool, CultKnivesAreBent30DegToAlternateSidesAndWorkTheWidth) {
   UrdfMeshOptions o;
   o.fixed_children = true;
   std::vector<std::string> names;
@@ -167,19 +171,45 @@ TEST(UrdfTool, CultKnivesAre70mmEdgesEndingAtTheTipRadius) {
       urdf::parseURDFFile(std::string(AMS_SOURCE_DIR) + "/urdf/cult.urdf");
   ASSERT_TRUE(m);
   const auto t = urdfCollisionMesh(*m, "rotor_cult", o, "cult.urdf", &names);
-  ASSERT_EQ(names.size(), 16u);  // 4 discs x 4 knives, one part each
-  ASSERT_EQ(t.size(), 16u * 12u);
-  // Spec 1.4: the edge (l = 70 mm) runs radially from R - l to R = 227 mm; 10 mm thick.
-  std::vector<double> rmin(16, 1.0), rmax(16, 0.0);
+  ASSERT_EQ(names.size(), 16u);       // 4 discs x 4 knives, one part each
+  ASSERT_EQ(t.size(), 16u * 2 * 12);  // a shank and a bent edge part per knife
+  // Spec 1.2 / 1.4 by hand: R = 227 mm, hub radius 35 mm, knives 10 mm thick (along the motion)
+  // and 20 mm wide, edge l = 70 mm bent 180 - 150 = 30 deg out of the disc plane, shanks 6 mm
+  // either side of it. A knife reaches 6 + 70 sin 30 + 10 cos 30 = 49.66 mm from its disc on
+  // its side, and 6 - 10 = -4 mm (the shank's far face) on the other.
+  const double reach = 0.006 + 0.07 * 0.5 + 0.01 * std::sqrt(3.0) / 2.0;
+  std::vector<double> rmin(16, 1.0), rmax(16, 0.0), zlo(16, 1.0), zhi(16, -1.0);
   for (const auto& tri : t) {
     for (const Vec3* v : {&tri.a, &tri.b, &tri.c}) {
       const double r = std::hypot(v->x(), v->z());  // the rotor axis is y
       rmin[tri.part] = std::min(rmin[tri.part], r);
       rmax[tri.part] = std::max(rmax[tri.part], r);
+      zlo[tri.part] = std::min(zlo[tri.part], v->y());
+      zhi[tri.part] = std::max(zhi[tri.part], v->y());
     }
   }
+  // Inner discs 110 mm apart; the outer ones where their outer knives end at 445 / 2 mm.
+  const double discs[4] = {0.2225 - reach, 0.055, -0.055, -(0.2225 - reach)};
+  std::vector<std::pair<double, double>> bands;
   for (int k = 0; k < 16; ++k) {
-    EXPECT_NEAR(rmin[k], std::hypot(0.227 - 0.07, 0.005), 1e-9) << names[k];  // the inner corners
-    EXPECT_NEAR(rmax[k], std::hypot(0.227, 0.005), 1e-9) << names[k];         // the tip's corners
+    EXPECT_NEAR(rmin[k], std::hypot(0.035, 0.005), 1e-9) << names[k];  // the shank's root
+    EXPECT_NEAR(rmax[k], std::hypot(0.227, 0.005), 1e-9) << names[k];  // the edge's corners
+    const int blade = std::stoi(names[k].substr(std::string("blade_cult_").size()));
+    const double y = discs[blade / 4];
+    const double side = (blade % 2 == 0) ? 1.0 : -1.0;  // a disc's knives alternate sides
+    const double near = y - side * 0.004, far = y + side * reach;
+    EXPECT_NEAR(zlo[k], std::min(near, far), 1e-9) << names[k];
+    EXPECT_NEAR(zhi[k], std::max(near, far), 1e-9) << names[k];
+    bands.emplace_back(zlo[k], zhi[k]);
   }
+  // The knives work 8 x 49.66 = 397.3 mm of the 445 mm width: two gaps of 18.5 mm between
+  // the inner and outer discs and one of 10.7 mm in the middle.
+  std::sort(bands.begin(), bands.end());
+  double covered = 0.0, end = -1.0;
+  for (const auto& b : bands) {
+    covered += std::max(0.0, b.second - std::max(b.first, end));
+    end = std::max(end, b.second);
+  }
+  EXPECT_NEAR(covered, 8.0 * reach, 1e-9);
+  EXPECT_NEAR(bands.back().second, 0.2225, 1e-9);
 }

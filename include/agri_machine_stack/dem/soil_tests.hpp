@@ -226,7 +226,10 @@ FitResult fitBondStrength(const SoilSpec& soil, double target, double tolerance,
 /// tension, whatever their shear strength) is a DemError naming the cohesion it stays at.
 struct StrengthFitResult {
   double normal_factor = 1, shear_factor = 1;  ///< of the critical normal and shear stress
-  double cohesion = 0, tensile = 0;            ///< Pa, measured at the result
+  /// Pa: the last round's measures. The cohesion is at the result's strengths; the tensile
+  /// strength was measured before that round's shear fit, so it is the result's only when
+  /// the fit converged (the round then moved neither knob).
+  double cohesion = 0, tensile = 0;
   bool converged = false;
   std::vector<FitResult> fits;
   MaterialTable materials;  ///< with the fitted strengths
