@@ -16,12 +16,12 @@ interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain He
   - {a: straw,  b: straw,  restitution: 0.23, friction: 0.45, rolling_friction: 0.25}     # CHOSEN: PLANT's straw-straw
   - {a: tool,   b: tool,   restitution: 0.5, friction: 0.5, rolling_friction: 0.0}       # never in contact
 # Hertz-Mindlin with bonding (keys as in materials_vrt.yaml): the study bonds its heavy clay
-# but prints no parameters. CHOSEN: the bonds of materials_cult.yaml, calibrated to the
-# CULT heavy clay's shear strength (166 kPa), the only strength the studies print for a heavy
-# clay (fitted there by the virtual shear box: c = 169 kPa at 5.12e5 Pa). They are CULT's
-# bonds before its tensile side was fitted (2026-12-21): the full-size PLOW run
-# (plow_study_bin.yaml) began on them, and keeps them until it has been written up.
+# but prints no parameters. CHOSEN: the bonds of materials_cult.yaml (the same clay), fitted
+# there to the CULT heavy clay's shear strength (166 kPa, the only strength the studies print
+# for a heavy clay) and to a saturated clay's tensile strength of c / 3 (bench/README.md,
+# "Soil calibration"). Until 2026-12-21 (ninth session) they were CULT's bonds before the
+# tensile fit: 5.12e5 Pa in tension and shear, moment_contribution 1.
 bonds:
-  - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 5.12e5, critical_shear: 5.12e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 5.12e5, critical_shear: 5.12e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: pan,    b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 5.12e5, critical_shear: 5.12e5, radius_ratio: 1.0, gap: 0.0005}
+  - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 1.28e5, critical_shear: 5.125e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}
+  - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 1.28e5, critical_shear: 5.125e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}
+  - {a: pan,    b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 1.28e5, critical_shear: 5.125e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}

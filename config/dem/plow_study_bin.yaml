@@ -12,8 +12,8 @@
 # shares work 60 mm into it, and 50 mm of it stays under them, so a sill stands at the open
 # end); no disc coulter; straw the VRT study's 749.62 g/m^2 of 10 cm straws (CHOSEN: the
 # PLOW study prints no straw load); the bonds are the CULT heavy clay's (materials_plow.yaml:
-# strengths fitted by the virtual shear box to 166 kPa, as strong in tension, CHOSEN: no
-# study prints a tensile strength); the burial boxes span the two bodies' strips, 0.35-0.95 m
+# strengths fitted to 166 kPa by the virtual shear box and, CHOSEN as no study prints one, to
+# a saturated clay's tensile strength of c / 3); the burial boxes span the two bodies' strips, 0.35-0.95 m
 # across the bin (tool.y is the first body's share-edge heel; its share point leads 300 mm to
 # -y).
 # Porosities CHOSEN: the PLOW study pours its bed by gravity deposition and prints none. This
