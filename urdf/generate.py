@@ -137,10 +137,9 @@ def rotor(u, rid, parent, origin, axis, blades, hub_radius, hub_length, blade_ge
         tangential = [a[1] * radial[2] - a[2] * radial[1], a[2] * radial[0] - a[0] * radial[2],
                       a[0] * radial[1] - a[1] * radial[0]]
         name = f"blade_{rid}_{k}"
-        if callable(blade_geom):
-            u.link(name, parts=blade_geom(k), material="red", collision=True)
-        elif isinstance(blade_geom, list):
-            u.link(name, parts=blade_geom, material="red", collision=True)
+        parts = blade_geom(k) if callable(blade_geom) else blade_geom
+        if isinstance(parts, list):
+            u.link(name, parts=parts, material="red", collision=True)
         else:
             u.link(name, blade_geom, origin=blade_geom_origin, material="red", collision=True)
         u.joint(f"{name}_joint", "fixed", link, name, tuple(p),
@@ -337,7 +336,7 @@ def cult_discs_y(c):
 
 
 def cult_knife(c, k):
-    """Knife k of a disc as (box, origin, rpy) parts in the blade frame (origin on the disc
+    """Knife k (of the rotor; even ones bend to +z, odd ones to -z) as (box, origin, rpy) parts in the blade frame (origin on the disc
     plane at the tip radius R, x radially out, y along the motion, z along the rotor axis):
     the shank on its side of the disc, then the edge part bent 30 deg to that side."""
     R, l, t, w = c["radius"], c["edge"], c["thickness"], c["width"]
@@ -364,7 +363,7 @@ def cult():
             phase = math.radians(d * c["stagger_deg"]) + k * 2 * math.pi / c["knives_per_disc"]
             blades.append((c["radius"], phase, y))
     rotor(u, "cult", "implement", (0, 0, c["radius"]), (0, 1, 0), blades, c["hub_radius"], 0.45,
-          lambda k: cult_knife(c, k % c["knives_per_disc"]))
+          lambda k: cult_knife(c, k))
     u.write("cult.urdf")
 
 
