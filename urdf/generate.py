@@ -336,9 +336,10 @@ def cult_discs_y(c):
 
 
 def cult_knife(c, k):
-    """Knife k (of the rotor; even ones bend to +z, odd ones to -z) as (box, origin, rpy) parts in the blade frame (origin on the disc
-    plane at the tip radius R, x radially out, y along the motion, z along the rotor axis):
-    the shank on its side of the disc, then the edge part bent 30 deg to that side."""
+    """Knife k of the rotor (even ones bend to +z, odd ones to -z) as (box, origin, rpy) parts
+    in the blade frame (origin on the disc plane at the tip radius R, x radially out, y along
+    the motion, z along the rotor axis): the shank on its side of the disc, then the edge part
+    bent 30 deg to that side."""
     R, l, t, w = c["radius"], c["edge"], c["thickness"], c["width"]
     beta = math.radians(180.0 - c["bend_deg"])
     s = 1.0 if k % 2 == 0 else -1.0
