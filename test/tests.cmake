@@ -10,7 +10,8 @@ set(AMS_UNIT_TESTS
   test_parallel_bond test_pair_batch test_clump test_tool_mesh test_soil_bin test_bed_builder test_bed_cache
   test_angle_of_repose test_soil_tests test_soil_tension test_seedbed_monitor test_trial_report
   test_aog_frame test_aog_session test_nmea test_isobus test_pass_tracker
-  test_slurm_sweep test_message_ledger test_bond_step test_soil_pass test_strip_soil)
+  test_slurm_sweep test_message_ledger test_bond_step test_soil_pass test_strip_soil
+  test_particles)
 # The module of each test that is not a DEM test (test_blade_kinematics checks blades against
 # the kinematics model; test_row_unit_simulator checks the planter with the quality indices).
 set(AMS_TESTS_machine test_machine_description)

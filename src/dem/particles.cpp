@@ -33,15 +33,16 @@ void gather(std::vector<T>& a, const std::vector<uint32_t>& order) {
 }  // namespace
 
 void Particles::permute(const std::vector<uint32_t>& order) {
+  const size_t n = x.size();
+  if (id.size() != n) {  // arrays filled by hand, without add(): number them as they stand
+    id.resize(n);
+    for (size_t k = 0; k < n; ++k) id[k] = static_cast<uint32_t>(k);
+  }
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
                   &mass, &inv_mass, &inv_inertia}) {
     gather(*a, order);
   }
   gather(species, order);
-  if (id.size() != order.size()) {
-    id.resize(order.size());
-    for (size_t k = 0; k < id.size(); ++k) id[k] = static_cast<uint32_t>(k);
-  }
   gather(id, order);
 }
 

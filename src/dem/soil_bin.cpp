@@ -94,22 +94,18 @@ std::optional<double> meanHeight(const Heightmap& h) {
 size_t digOut(Simulation& sim, const Box& region) {
   if (sim.topology().bondCount() > 0 || !sim.clumps().empty())
     throw DemError("digOut: the bed must be dug before bonds or clumps are made");
-  const Particles& p = sim.particles();
-  Particles kept;
-  size_t removed = 0;
+  Particles& p = sim.particles();
+  std::vector<uint32_t> kept;
+  kept.reserve(p.size());
   for (size_t i = 0; i < p.size(); ++i) {
-    if (region.contains(p.position(i))) {
-      ++removed;
-      continue;
-    }
-    const size_t k = kept.add(p.position(i), p.radius[i], 1.0, p.species[i], p.velocity(i));
-    kept.mass[k] = p.mass[i];  // the density is not kept per particle: the mass is
-    kept.inv_mass[k] = p.inv_mass[i];
-    kept.inv_inertia[k] = p.inv_inertia[i];
-    kept.setSpin(k, Vec3(p.wx[i], p.wy[i], p.wz[i]));
+    if (!region.contains(p.position(i))) kept.push_back(static_cast<uint32_t>(i));
   }
+  const size_t removed = p.size() - kept.size();
   if (removed == 0) return 0;
-  sim.particles() = kept;
+  p.permute(kept);
+  // A new bed: ids run 0..n-1 again, and no force is carried over.
+  for (size_t k = 0; k < p.size(); ++k) p.id[k] = static_cast<uint32_t>(k);
+  for (auto* a : {&p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz}) std::fill(a->begin(), a->end(), 0.0);
   sim.initialise();
   return removed;
 }

@@ -49,7 +49,8 @@ struct Particles {
     ty[i] += t.y();
     tz[i] += t.z();
   }
-  /// Reorders every array: the new particle k is the old order[k].
+  /// Reorders every array: the new particle k is the old order[k]. `order` may name a subset
+  /// (each index at most once): the particles it leaves out are dropped, their ids with them.
   void permute(const std::vector<uint32_t>& order);
   /// Bytes of particle state per particle (for the benchmarks' memory figure).
   static constexpr size_t bytesPerParticle() {
