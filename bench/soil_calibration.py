@@ -2,7 +2,7 @@
 """Virtual soil tests of the four materials files (bench/soil_columns/*.yaml: each
 study's soil column) with `agri dem calibrate`: density, repose, shear, cone, tension and strength, the bond
 strength fits where a study gives a target, and a table of target, measured and parameters
-written into bench/README.md between the soil-calibration markers, with a PNG and JSON per test in
+written into bench/soil_columns/README.md between the soil-calibration markers, with a PNG and JSON per test in
 bench/soil_columns/ and every figure in bench/soil_calibration.json.
 
     bench/soil_calibration [--only vrt,cult] [--tests density,cone] [--agri PATH]
@@ -18,7 +18,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.dirname(HERE)
-README = os.path.join(HERE, "README.md")
+README = os.path.join(HERE, "soil_columns", "README.md")
 START, END = "<!-- soil-calibration:start -->", "<!-- soil-calibration:end -->"
 
 # Targets the studies print (spec section 5); the PLANT target is CHOSEN (the VRT firmness,

@@ -31,7 +31,7 @@ interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain He
 # bench/soil_columns/plant.yaml --fit cone_index_pa=3.21e5` (CHOSEN target: the VRT clay's
 # firmness, the only firmness the studies print): 195, 283, 379, 330 kPa at x 1, 2, 2.83,
 # 2.38 of 1e5 Pa pushed at 0.1 m/s; checked at ASABE S313's 30 mm/s: 313 kPa (-2.6 %, within
-# the fit's 5 %; bench/README.md, "Soil calibration").
+# the fit's 5 %; bench/soil_columns/README.md).
 bonds:
   - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 2.38e5, critical_shear: 2.38e5, radius_ratio: 1.0, gap: 0.0005}
   - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 2.38e5, critical_shear: 2.38e5, radius_ratio: 1.0, gap: 0.0005}

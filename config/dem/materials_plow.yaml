@@ -18,8 +18,8 @@ interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain He
 # Hertz-Mindlin with bonding (keys as in materials_vrt.yaml): the study bonds its heavy clay
 # but prints no parameters. CHOSEN: the bonds of materials_cult.yaml (the same clay), fitted
 # there to the CULT heavy clay's shear strength (166 kPa, the only strength the studies print
-# for a heavy clay) and to a saturated clay's tensile strength of c / 3 (bench/README.md,
-# "Soil calibration"). Until 2026-12-21 (ninth session) they were CULT's bonds before the
+# for a heavy clay) and to a saturated clay's tensile strength of c / 3 (bench/soil_columns/
+# README.md). Until 2026-12-21 (ninth session) they were CULT's bonds before the
 # tensile fit: 5.12e5 Pa in tension and shear, moment_contribution 1.
 # Not yet moved with CULT's (2026-12-21, eleventh session): materials_cult.yaml's bonds are now
 # 16 times stiffer (k_n = 6.4e9 N/m^3, a stiff clay's 46 MPa modulus) and 1.522e5 Pa in

@@ -27,7 +27,7 @@ interactions:   # restitution e, static friction mu, rolling friction mu_r (cons
 # 2.04e5 Pa in tension and shear, come from `agri dem calibrate cone
 # bench/soil_columns/vrt.yaml --speed 0.03`: the study's firmness 3.21e5 Pa over its 150 mm
 # tilled layer, pushed at ASABE S313's 30 mm/s, reached at 314 kPa (-2.1 %, within the fit's
-# 5 %; 270 and 337 kPa at 1.68e5 and 2.15e5 Pa; bench/README.md, "Soil calibration"). The
+# 5 %; 270 and 337 kPa at 1.68e5 and 2.15e5 Pa; bench/soil_columns/README.md). The
 # pan's bonds as the tilled layer's (CHOSEN: the study gives the pan no firmness of its own).
 bonds:
   - {a: tilled, b: tilled, normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.04e5, critical_shear: 2.04e5, radius_ratio: 1.0, gap: 0.0005}
