@@ -21,15 +21,29 @@ interactions:   # restitution e, static friction mu, rolling friction mu_r (cons
 # normal_stiffness, shear_stiffness k_n, k_s (N/m^3, per bond area), critical_normal and
 # critical_shear sigma_c, tau_c (Pa), radius_ratio R_b / min(R_i, R_j), and optionally
 # moment_contribution beta in [0, 1] (the moments' share in the bond's stresses, default 1). Remove the list for
-# cohesionless soil. The study prints no bond parameters: all are CHOSEN. Stiffness: k_n A
+# cohesionless soil. The study prints no bond parameters. Stiffness (CHOSEN): k_n A
 # is the Hertz normal stiffness of two 5 mm tilled-soil spheres at a 0.1 mm overlap
-# (2 E* sqrt(R* delta) = 9.7e4 N/m, A = pi (5 mm)^2), k_s = k_n / 2. The strengths,
-# 2.04e5 Pa in tension and shear, come from `agri dem calibrate cone
-# bench/soil_columns/vrt.yaml --speed 0.03`: the study's firmness 3.21e5 Pa over its 150 mm
-# tilled layer, pushed at ASABE S313's 30 mm/s, reached at 314 kPa (-2.1 %, within the fit's
-# 5 %; 270 and 337 kPa at 1.68e5 and 2.15e5 Pa; bench/soil_columns/README.md). The
-# pan's bonds as the tilled layer's (CHOSEN: the study gives the pan no firmness of its own).
+# (2 E* sqrt(R* delta) = 9.7e4 N/m, A = pi (5 mm)^2), k_s = k_n / 2. The column's tension
+# test gives a Young's modulus of 6.2-6.4 MPa: a soft clay's, 50-200 tsf = 4.8-19 MPa (US
+# Army Corps of Engineers EM 1110-1-1904, Table D-3), as a loosened tilled layer should be.
+# Strengths (2026-12-22, twelfth session), to two targets on `bench/soil_columns/vrt.yaml`:
+# - a clay's tensile strength, c / 3: a saturated clay's unconfined compressive strength q_u
+#   is about 6 times its tensile strength (Tamrakar et al. 2005, Soils and Foundations 45(6)
+#   103-110) and c = q_u / 2 (CHOSEN for this 41 % clay, as for CULT's). The bonds before
+#   (2.04e5 Pa in tension and shear, moment_contribution 1) gave c = 29.9 kPa and 46.6 kPa in
+#   tension, 1.56 c. `agri dem calibrate strength ... --fit
+#   cohesion_pa=2.99e4,tensile_strength_pa=9.97e3` at moment_contribution 0 (as CULT's:
+#   with the moments in, the bonds break from bending before any shear strength counts) gave
+#   x 0.162 normal and x 0.897 shear: c = 28.8 kPa, 9.7 kPa in tension (0.34 c);
+# - the study's firmness 3.21e5 Pa over the 150 mm tilled layer, pushed at ASABE S313's
+#   30 mm/s (`agri dem calibrate cone`). At those strengths the cone read 421 kPa: without the
+#   moments the bonds outlast the cone's bending. Both strengths scaled together: 304 kPa at
+#   x 0.73 and 338 kPa at x 0.77, so x 0.75 (the two interpolated): 335 kPa (+4.4 %, within
+#   the fit's 5 %; the cone scatters by a few per cent between runs). At x 0.75 the column
+#   gives c = 22.5 kPa, phi = 5.4 deg, 6.96 kPa in tension (0.31 c) at 0.12 % strain
+#   (bench/soil_columns/README.md).
+# The pan's bonds as the tilled layer's (CHOSEN: the study gives the pan no firmness of its own).
 bonds:
-  - {a: tilled, b: tilled, normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.04e5, critical_shear: 2.04e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: tilled, b: pan,    normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.04e5, critical_shear: 2.04e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: pan,    b: pan,    normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.04e5, critical_shear: 2.04e5, radius_ratio: 1.0, gap: 0.0005}
+  - {a: tilled, b: tilled, normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.480e4, critical_shear: 1.373e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}
+  - {a: tilled, b: pan,    normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.480e4, critical_shear: 1.373e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}
+  - {a: pan,    b: pan,    normal_stiffness: 1.2e9, shear_stiffness: 6.0e8, critical_normal: 2.480e4, critical_shear: 1.373e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}

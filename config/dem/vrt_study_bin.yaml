@@ -10,7 +10,7 @@
 # - the blades are the URDF's (urdf/generate.py): the study's 20 mm thickness, 230 mm edge and
 #   45 deg slide-cut angle, as a helical band on the tip cylinder; the band's 60 mm width and
 #   the trailing tip are CHOSEN (the study prints no drawing of the blade).
-materials: materials_vrt.yaml   # bonded VRT soil, bonds fitted to the cone index 3.21e5 Pa
+materials: materials_vrt.yaml   # bonded VRT soil: bonds fitted to the cone index 3.21e5 Pa and a clay's tension, c / 3
 seed: 1
 bed:
   length: 0.82                  # m: entry zone 0.1, two 0.25 m frames, the rotor's radius and 20 mm to the far wall

@@ -386,13 +386,26 @@ class DemCli(Base):
         self.assertIn("\nbonds:\n", text)
         return self.path("materials_unbonded.yaml", text[:text.index("\nbonds:\n") + 1])
 
+    def firm_materials(self):
+        """materials_vrt.yaml with its bonds 8 times as strong. The tiny bin's rotor breaks the
+        calibrated VRT clay (c = 22 kPa) wholly into clods under 25 mm; a firmer clay keeps
+        some, which is what this test needs to see."""
+        with open(os.path.join(SRC, "config", "dem", "materials_vrt.yaml")) as f:
+            text = f.read()
+        firm, n = re.subn(r"(critical_(?:normal|shear)): ([0-9.eE+-]+)",
+                          lambda m: f"{m.group(1)}: {8 * float(m.group(2)):g}", text)
+        self.assertEqual(n, 6)  # normal and shear of the three bonded pairs
+        return self.path("materials_firm.yaml", firm)
+
     def test_bonded_soil(self):
+        mats = os.path.join(SRC, "config", "dem", "materials_vrt.yaml")
         out = os.path.join(self.tmp, "bonded")
-        bonded = json.loads(agri("dem", "run", self.scenario(out)).stdout)
+        with open(self.scenario(out)) as f:
+            firm = f.read().replace(mats, self.firm_materials())
+        bonded = json.loads(agri("dem", "run", self.path("firm.yaml", firm)).stdout)
         loose_out = os.path.join(self.tmp, "loose")
         with open(self.scenario(loose_out)) as f:
             text = f.read()
-        mats = os.path.join(SRC, "config", "dem", "materials_vrt.yaml")
         loose = json.loads(agri("dem", "run", self.path("loose.yaml", text.replace(mats, self.unbonded_materials()))).stdout)
         # Unbonded soil: every particle is a clod of its own (9-11 mm), all under 25 mm.
         self.assertEqual(loose["bonds"], 0)

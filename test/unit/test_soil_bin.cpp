@@ -27,8 +27,14 @@ TEST(SoilBin, MaterialSetsOfSpec5Load) {
   for (const char* f : {"materials_plow.yaml", "materials_plant.yaml"}) {
     EXPECT_NO_THROW(loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/" + f));
   }
-  // moment_contribution is optional: 1 (the moments count in full) where a file leaves it out.
-  EXPECT_EQ(m.bond(t, t)->params.moment_contribution, 1.0);
+  // moment_contribution is optional: 1 (the moments count in full) where a file leaves it out
+  // (PLANT's), and the VRT and CULT clays set 0, their tension below their shear strength.
+  const MaterialTable plant =
+      loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/materials_plant.yaml");
+  const int pt = plant.index("tilled");
+  EXPECT_EQ(plant.bond(pt, pt)->params.moment_contribution, 1.0);
+  EXPECT_EQ(m.bond(t, t)->params.moment_contribution, 0.0);
+  EXPECT_LT(m.bond(t, t)->params.critical_normal, m.bond(t, t)->params.critical_shear);
   const MaterialTable cult =
       loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/materials_cult.yaml");
   const int ct = cult.index("tilled");

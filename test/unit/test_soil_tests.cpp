@@ -139,11 +139,12 @@ TEST(BondStrengthFit, BracketsAndBisectsToTheTarget) {
 TEST(BondStrengthFit, FitsTheCohesionAndTheTensileStrengthApart) {
   SoilSpec s = vrtSoil("");
   const BondParameters p0 = s.materials.bond(s.tilled, s.tilled)->params;
-  ASSERT_EQ(p0.critical_normal, p0.critical_shear);
   // Two linear measures of the bond strengths (sn, ss), as a tension test and a shear box
-  // might read them: t = 0.8 sn, c = 0.3 sn + 0.5 ss. For t = 0.2 sigma0 and c = 0.7 sigma0,
-  // by hand: sn = 0.2 / 0.8 = 0.25 sigma0, ss = (0.7 - 0.3 x 0.25) / 0.5 = 1.25 sigma0.
-  const double sigma0 = p0.critical_normal;
+  // might read them: t = 0.8 sn, c = 0.3 sn + 0.5 ss. For t = 0.2 sigma0 and c = 0.7 sigma0
+  // (sigma0 the critical normal stress the file starts from), by hand: sn = 0.2 / 0.8 =
+  // 0.25 sigma0, ss = (0.7 - 0.3 x 0.25) / 0.5 = 1.25 sigma0. The factors are on the file's
+  // own strengths: 0.25 on the normal, 1.25 sigma0 / tau0 on the shear.
+  const double sigma0 = p0.critical_normal, tau0 = p0.critical_shear;
   auto sn = [&](const SoilSpec& x) { return x.materials.bond(x.tilled, x.tilled)->params; };
   auto tension = [&](const SoilSpec& x) { return 0.8 * sn(x).critical_normal; };
   auto cohesion = [&](const SoilSpec& x) {
@@ -158,7 +159,7 @@ TEST(BondStrengthFit, FitsTheCohesionAndTheTensileStrengthApart) {
   EXPECT_NEAR(fitted.critical_normal / sigma0, 0.25, 0.03 * 0.25);
   EXPECT_NEAR(fitted.critical_shear / sigma0, 1.25, 0.03 * 1.25);
   EXPECT_NEAR(f.normal_factor, 0.25, 0.03 * 0.25);
-  EXPECT_NEAR(f.shear_factor, 1.25, 0.03 * 1.25);
+  EXPECT_NEAR(f.shear_factor, 1.25 * sigma0 / tau0, 0.03 * 1.25 * sigma0 / tau0);
   EXPECT_EQ(fitted.normal_stiffness, p0.normal_stiffness);
   // Rounds of two fits each, the last one moving neither knob.
   ASSERT_GE(f.fits.size(), 4u);
@@ -183,9 +184,10 @@ TEST(BondStrengthFit, FitsTheCohesionAndTheTensileStrengthApart) {
   auto deaf = [&](const SoilSpec& x) { return 0.8 * sn(x).critical_shear; };
   EXPECT_THROW(fitCohesionAndTension(s, 0.7 * sigma0, 0.2 * sigma0, 0.02, cohesion, deaf),
                DemError);
-  // The fit stays put where it starts on its targets: t = 0.8, c = 0.8 sigma0 at factor 1.
+  // The fit stays put where it starts on its targets: t = 0.8 sigma0, c = 0.3 sigma0 +
+  // 0.5 tau0 at factor 1.
   const StrengthFitResult at_start =
-      fitCohesionAndTension(s, 0.8 * sigma0, 0.8 * sigma0, 0.02, cohesion, tension);
+      fitCohesionAndTension(s, 0.3 * sigma0 + 0.5 * tau0, 0.8 * sigma0, 0.02, cohesion, tension);
   EXPECT_TRUE(at_start.converged);
   EXPECT_EQ(at_start.fits.size(), 2u);
   EXPECT_EQ(at_start.normal_factor, 1.0);
