@@ -27,12 +27,17 @@ TEST(SoilBin, MaterialSetsOfSpec5Load) {
   for (const char* f : {"materials_plow.yaml", "materials_plant.yaml"}) {
     EXPECT_NO_THROW(loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/" + f));
   }
-  // moment_contribution is optional: 1 (the moments count in full) where a file leaves it out
-  // (PLANT's), and the VRT and CULT clays set 0, their tension below their shear strength.
-  const MaterialTable plant =
-      loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/materials_plant.yaml");
-  const int pt = plant.index("tilled");
-  EXPECT_EQ(plant.bond(pt, pt)->params.moment_contribution, 1.0);
+  // moment_contribution is optional: 1 (the moments count in full) where a file leaves it out,
+  // and the VRT and CULT clays set 0, their tension below their shear strength.
+  const std::string no_beta = agri_test::tempDir() + "/no_beta.yaml";
+  std::ofstream(no_beta) << "species:\n  soil: {density: 1000, shear_modulus: 1e6, poisson: 0.3}\n"
+                            "interactions:\n  - {a: soil, b: soil, restitution: 0.5, friction: 0.5,"
+                            " rolling_friction: 0.1}\n"
+                            "bonds:\n  - {a: soil, b: soil, normal_stiffness: 1e9, shear_stiffness:"
+                            " 5e8, critical_normal: 1e5, critical_shear: 1e5, radius_ratio: 1, gap:"
+                            " 0.0005}\n";
+  const MaterialTable plain = loadMaterials(no_beta);
+  EXPECT_EQ(plain.bond(0, 0)->params.moment_contribution, 1.0);
   EXPECT_EQ(m.bond(t, t)->params.moment_contribution, 0.0);
   EXPECT_LT(m.bond(t, t)->params.critical_normal, m.bond(t, t)->params.critical_shear);
   const MaterialTable cult =
