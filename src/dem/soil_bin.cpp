@@ -103,9 +103,8 @@ size_t digOut(Simulation& sim, const Box& region) {
   const size_t removed = p.size() - kept.size();
   if (removed == 0) return 0;
   p.permute(kept);
-  // A new bed: ids run 0..n-1 again, and no force is carried over.
+  // A new bed: ids run 0..n-1 again. initialise() computes every force and torque afresh.
   for (size_t k = 0; k < p.size(); ++k) p.id[k] = static_cast<uint32_t>(k);
-  for (auto* a : {&p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz}) std::fill(a->begin(), a->end(), 0.0);
   sim.initialise();
   return removed;
 }
