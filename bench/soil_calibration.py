@@ -25,7 +25,10 @@ START, END = "<!-- soil-calibration:start -->", "<!-- soil-calibration:end -->"
 # the only one the studies give), PLOW takes CULT's fitted bonds (both the region's heavy clay).
 # CULT's tensile strength is [sigma] / 3: a saturated clay's unconfined compressive strength
 # is about 6 times its tensile strength (Tamrakar et al. 2005, Soils and Foundations 45(6)),
-# and c = q_u / 2 for it.
+# and c = q_u / 2 for it. VRT's and PLANT's bonds took that ratio first, by hand
+# (`agri dem calibrate strength --fit cohesion_pa=C,tensile_strength_pa=C/3` at
+# moment_contribution 0; soil_columns/README.md): their cone fit below scales both strengths
+# together, so it keeps the ratio.
 FITS = {
     "vrt": ("cone", "cone_index_pa=3.21e5", "VRT firmness"),
     "cult": ("strength", "cohesion_pa=1.66e5,tensile_strength_pa=5.53e4",

@@ -27,12 +27,20 @@ interactions:  # optional surface_energy: JKR gamma (J/m^2, default 0 = plain He
 # bonds nor a soil strength: CHOSEN. Stiffness: k_n = 4e8 N/m^3, k_s = k_n / 2, as the CULT
 # clay's were until 2026-12-21 (a soil this soft needs bonds stiffer than its Hertz contacts;
 # its tension test gives 1.8 MPa, where the CULT clay's bonds now give a stiff clay's 46 MPa:
-# not yet fitted to a modulus here). The strengths, 2.38e5 Pa, come from `agri dem calibrate cone
-# bench/soil_columns/plant.yaml --fit cone_index_pa=3.21e5` (CHOSEN target: the VRT clay's
-# firmness, the only firmness the studies print): 195, 283, 379, 330 kPa at x 1, 2, 2.83,
-# 2.38 of 1e5 Pa pushed at 0.1 m/s; checked at ASABE S313's 30 mm/s: 313 kPa (-2.6 %, within
-# the fit's 5 %; bench/soil_columns/README.md).
+# not yet fitted to a modulus here). Strengths (2026-12-22, thirteenth session), to two
+# targets on `bench/soil_columns/plant.yaml`, as the VRT clay's (materials_vrt.yaml):
+# - a clay's tensile strength, c / 3 (Tamrakar et al. 2005; CHOSEN, as for VRT and CULT). The
+#   bonds before (2.38e5 Pa in tension and shear, moment_contribution 1) gave c = 49.3 kPa and
+#   50.7 kPa in tension, 1.03 c. `agri dem calibrate strength ... --fit
+#   cohesion_pa=4.93e4,tensile_strength_pa=1.644e4` at moment_contribution 0 gave x 0.25
+#   normal and x 1 shear: c = 50.5 kPa, 17.1 kPa in tension (0.34 c);
+# - the firmness 3.21e5 Pa over the 150 mm layer at ASABE S313's 30 mm/s (CHOSEN target: the
+#   VRT clay's, the only firmness the studies print). At those strengths the cone read
+#   428 kPa. Both strengths scaled together: 282, 304, 341 kPa at x 0.69, 0.71, 0.75, so
+#   x 0.73 (between the two nearest): 308 kPa (-4.1 %, within the fit's 5 %). At x 0.73 the
+#   column gives c = 39.3 kPa, phi = 16.2 deg, 12.6 kPa in tension (0.32 c) at 0.73 % strain
+#   (bench/soil_columns/README.md).
 bonds:
-  - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 2.38e5, critical_shear: 2.38e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 2.38e5, critical_shear: 2.38e5, radius_ratio: 1.0, gap: 0.0005}
-  - {a: pan,    b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 2.38e5, critical_shear: 2.38e5, radius_ratio: 1.0, gap: 0.0005}
+  - {a: tilled, b: tilled, normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 4.344e4, critical_shear: 1.737e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}
+  - {a: tilled, b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 4.344e4, critical_shear: 1.737e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}
+  - {a: pan,    b: pan,    normal_stiffness: 4.0e8, shear_stiffness: 2.0e8, critical_normal: 4.344e4, critical_shear: 1.737e5, radius_ratio: 1.0, moment_contribution: 0.0, gap: 0.0005}

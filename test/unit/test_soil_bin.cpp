@@ -28,7 +28,7 @@ TEST(SoilBin, MaterialSetsOfSpec5Load) {
     EXPECT_NO_THROW(loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/" + f));
   }
   // moment_contribution is optional: 1 (the moments count in full) where a file leaves it out,
-  // and the VRT and CULT clays set 0, their tension below their shear strength.
+  // and the VRT, CULT and PLANT soils set 0, their tension below their shear strength.
   const std::string no_beta = agri_test::tempDir() + "/no_beta.yaml";
   std::ofstream(no_beta) << "species:\n  soil: {density: 1000, shear_modulus: 1e6, poisson: 0.3}\n"
                             "interactions:\n  - {a: soil, b: soil, restitution: 0.5, friction: 0.5,"
@@ -40,11 +40,13 @@ TEST(SoilBin, MaterialSetsOfSpec5Load) {
   EXPECT_EQ(plain.bond(0, 0)->params.moment_contribution, 1.0);
   EXPECT_EQ(m.bond(t, t)->params.moment_contribution, 0.0);
   EXPECT_LT(m.bond(t, t)->params.critical_normal, m.bond(t, t)->params.critical_shear);
-  const MaterialTable cult =
-      loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/materials_cult.yaml");
-  const int ct = cult.index("tilled");
-  EXPECT_EQ(cult.bond(ct, ct)->params.moment_contribution, 0.0);
-  EXPECT_LT(cult.bond(ct, ct)->params.critical_normal, cult.bond(ct, ct)->params.critical_shear);
+  for (const char* f : {"materials_cult.yaml", "materials_plant.yaml"}) {
+    const MaterialTable clay = loadMaterials(std::string(AMS_SOURCE_DIR) + "/config/dem/" + f);
+    const int ct = clay.index("tilled");
+    EXPECT_EQ(clay.bond(ct, ct)->params.moment_contribution, 0.0) << f;
+    EXPECT_LT(clay.bond(ct, ct)->params.critical_normal, clay.bond(ct, ct)->params.critical_shear)
+        << f;
+  }
   const std::string bad = agri_test::tempDir() + "/bad_materials.yaml";
   std::ofstream(bad) << "species:\n  soil: {density: 1000, poisson: 0.3}\ninteractions: []\n";
   try {
