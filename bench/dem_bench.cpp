@@ -434,7 +434,7 @@ int main(int argc, char** argv) {
       "memory: %zu bytes of particle state per particle, %zu of the pair loop's packed copies "
       "(plus per neighbour pair 8 bytes of indices, 24 of history and a one-byte flag, and 32 "
       "for the list before, kept for the next rebuild); %zu bytes per bond, and %zu for its "
-      "loads in the step\n",
+      "loads and lists in the step while it is intact\n",
       Particles::bytesPerParticle(), sizeof(PairPosition) + sizeof(PairMotion) + sizeof(PairLoad),
       Topology::bytesPerBond(), Simulation::bytesPerBondLoad());
   if (!json_path.empty()) std::ofstream(json_path) << out.dump(2) << "\n";

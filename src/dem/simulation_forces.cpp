@@ -92,28 +92,40 @@ void Simulation::bondForces() {
   // every particle's sum is the same on any thread count.
   // A bond's ends, its state and its cylinder are three arrays (topology.hpp): the step reads
   // 8 + 72 + 24 bytes a bond and writes back its 72-byte state; its constants are made here.
+  // It runs over the intact bonds only (Topology::intactBonds), listed anew at the first
+  // neighbour build after bonds broke. A broken bond added nothing to any sum, so leaving it
+  // out changes no bit.
+  if (topo_.ends_.empty()) return;
+  if (bonds_broke_ && bonds_listed_at_ != nl_->builds()) {
+    topo_.noteBroken();
+    bonds_broke_ = false;
+  }
+  const Topology::IntactBonds& intact = topo_.intactBonds(p_.size());
+  bonds_listed_at_ = nl_->builds();
+  const uint32_t* __restrict live = intact.bonds.data();
   const BondEnds* __restrict ends = topo_.ends_.data();
   BondState* __restrict states = topo_.states_.data();
   const Topology::BondShape* __restrict shapes = topo_.shapes_.data();
   const BondParameters* __restrict params = topo_.params_.data();
-  const long nb = static_cast<long>(topo_.ends_.size());
-  if (nb == 0) return;
+  const long nb = static_cast<long>(intact.bonds.size());
   bond_out_.resize(static_cast<size_t>(nb));
   const PairPosition* __restrict pos = pair_pos_.data();
   const PairMotion* __restrict motion = pair_motion_.data();
   const double dt = dt_;
   // j's rows are far from i's (i's come in order): ask for them a few bonds ahead.
   constexpr long kAhead = 8;
-#pragma omp parallel for schedule(static)
-  for (long q = 0; q < nb; ++q) {
-    if (q + kAhead < nb) {
-      const uint32_t ja = ends[q + kAhead].j;
+  long broke = 0;
+#pragma omp parallel for schedule(static) reduction(+ : broke)
+  for (long r = 0; r < nb; ++r) {
+    if (r + kAhead < nb) {
+      const uint32_t ja = ends[live[r + kAhead]].j;
       __builtin_prefetch(pos + ja);
       __builtin_prefetch(motion + ja);
     }
+    const uint32_t q = live[r];
     const BondEnds b = ends[q];
     BondState& st = states[q];
-    BondLoad& out = bond_out_[static_cast<size_t>(q)];
+    BondLoad& out = bond_out_[static_cast<size_t>(r)];
     out.active = false;
     if (st.broken) continue;
     const PairPosition &a = pos[b.i], &c = pos[b.j];
@@ -129,27 +141,30 @@ void Simulation::bondForces() {
     k.v_rel = Vec3(mi.vx - mj.vx, mi.vy - mj.vy, mi.vz - mj.vz) - (a.r * wi + c.r * wj).cross(n);
     k.w_rel = wi - wj;
     const Topology::BondShape& sh = shapes[q];
-    if (!updateBond(BondConstants::make(params[sh.params], sh.rb, sh.polar), st, k, dt)) continue;
+    if (!updateBond(BondConstants::make(params[sh.params], sh.rb, sh.polar), st, k, dt)) {
+      ++broke;
+      continue;
+    }
     const Vec3 m = st.twist_moment * n + st.bend_moment;
     out.active = true;
     out.force = st.normal_force * n + st.shear_force;
     out.torque_i = (-a.r * n).cross(st.shear_force) + m;
     out.torque_j = (c.r * n).cross(-st.shear_force) - m;
   }
+  bonds_broke_ = bonds_broke_ || broke > 0;
   // Each particle gathers its bonds' loads in bond order: the same sums, in the same order,
   // as adding them bond by bond, on any thread count.
-  const Topology::BondsOfParticles& of = topo_.bondsOfParticles(p_.size());
   const BondLoad* __restrict loads = bond_out_.data();
   const long n = static_cast<long>(p_.size());
-  const uint32_t* __restrict list = of.list.data();
-  const uint32_t n_list = static_cast<uint32_t>(of.list.size());
+  const uint32_t* __restrict list = intact.list.data();
+  const uint32_t n_list = static_cast<uint32_t>(intact.list.size());
   // The loads of a particle's bonds lie all over the array (a bond is stored once, for both
   // its ends): ask for the one a few entries ahead while this one is added.
   constexpr uint32_t kAheadLoads = 8;
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < n; ++k) {
     const size_t i = static_cast<size_t>(k);
-    for (uint32_t e = of.start[i]; e < of.start[i + 1]; ++e) {
+    for (uint32_t e = intact.start[i]; e < intact.start[i + 1]; ++e) {
       if (e + kAheadLoads < n_list) {
         const char* ahead = reinterpret_cast<const char*>(loads + (list[e + kAheadLoads] >> 1));
         __builtin_prefetch(ahead);  // a load is 80 bytes: both its cache lines

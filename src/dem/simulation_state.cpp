@@ -74,6 +74,8 @@ void Simulation::restore(SavedState s) {
                      ")");
     topo_.states_[k] = s.bond_states[k];
   }
+  topo_.noteBroken();
+  bonds_broke_ = false;
 }
 
 void Simulation::applyHistory(const History& h) {

@@ -32,26 +32,31 @@ void Topology::addBond(uint32_t i, uint32_t j, const BondParameters& bp, const P
   ends_.push_back(BondEnds{std::min(i, j), std::max(i, j)});
   states_.push_back(BondState{});
   shapes_.push_back(BondShape{model.radius(), model.polarMoment(), set});
-  of_particles_stale_ = true;
+  intact_stale_ = true;
 }
 
-const Topology::BondsOfParticles& Topology::bondsOfParticles(size_t n) const {
-  if (!of_particles_stale_ && of_particles_.start.size() == n + 1) return of_particles_;
-  BondsOfParticles& o = of_particles_;
+const Topology::IntactBonds& Topology::intactBonds(size_t n) const {
+  if (!intact_stale_ && intact_.start.size() == n + 1) return intact_;
+  IntactBonds& o = intact_;
+  o.bonds.clear();
   o.start.assign(n + 1, 0);
-  for (const auto& b : ends_) {
+  for (size_t q = 0; q < ends_.size(); ++q) {
+    const BondEnds& b = ends_[q];
     if (b.i >= n || b.j >= n) throw DemError("a bond's end is not a particle");
+    if (states_[q].broken) continue;
+    o.bonds.push_back(static_cast<uint32_t>(q));
     ++o.start[b.i + 1];
     ++o.start[b.j + 1];
   }
   for (size_t k = 0; k < n; ++k) o.start[k + 1] += o.start[k];
-  o.list.resize(2 * ends_.size());
+  o.list.resize(2 * o.bonds.size());
   std::vector<uint32_t> next(o.start.begin(), o.start.end() - 1);
-  for (size_t q = 0; q < ends_.size(); ++q) {  // in bond order, so each particle's are too
-    o.list[next[ends_[q].i]++] = static_cast<uint32_t>(2 * q);
-    o.list[next[ends_[q].j]++] = static_cast<uint32_t>(2 * q + 1);
+  for (size_t r = 0; r < o.bonds.size(); ++r) {  // in bond order, so each particle's are too
+    const BondEnds& b = ends_[o.bonds[r]];
+    o.list[next[b.i]++] = static_cast<uint32_t>(2 * r);
+    o.list[next[b.j]++] = static_cast<uint32_t>(2 * r + 1);
   }
-  of_particles_stale_ = false;
+  intact_stale_ = false;
   return o;
 }
 
@@ -74,7 +79,7 @@ void Topology::remap(const std::vector<uint32_t>& to_new) {
     b.i = to_new[b.i];
     b.j = to_new[b.j];
   }
-  of_particles_stale_ = true;
+  intact_stale_ = true;
 }
 
 double Topology::shortestBondPeriod(const Particles& p) const {

@@ -367,3 +367,38 @@ TEST(DemCheckpoint, BondsSurviveARestartBitForBit) {
   for (const auto& kv : size) clods += kv.second > 1;
   EXPECT_GE(clods, 1);
 }
+
+TEST(DemCheckpoint, BrokenBondsLeaveTheStepWithoutChangingABit) {
+  // The step runs over the intact bonds, listed anew at the first neighbour build after bonds
+  // broke. Saved just after bonds broke, the run goes on with them still listed (broken),
+  // while the restored run lists the intact ones at once: the two must stay the same bits.
+  auto a = bondedSlab();
+  a->initialise();
+  long steps = 0;
+  while (a->topology().brokenBonds() == 0 && steps < 600) {
+    a->run(1);
+    ++steps;
+  }
+  ASSERT_GT(a->topology().brokenBonds(), 0u) << "the ball must break bonds";
+  const size_t n = a->particles().size();
+  EXPECT_GT(a->topology().intactBonds(n).bonds.size(),
+            a->topology().bondCount() - a->topology().brokenBonds())
+      << "the run still lists a bond that broke";
+  const std::string path = agri_test::tempDir() + "/bonds_breaking.ckpt";
+  saveCheckpoint(*a, path);
+  a->run(600);
+  auto b = bondedSlab();
+  loadCheckpoint(*b, path);
+  b->run(600);
+  ASSERT_EQ(a->topology().brokenBonds(), b->topology().brokenBonds());
+  for (size_t k = 0; k < a->topology().bondCount(); ++k) {
+    const BondState &x = a->topology().bondStates()[k], &y = b->topology().bondStates()[k];
+    EXPECT_EQ(x.normal_force, y.normal_force) << k;
+    EXPECT_EQ(x.shear_force, y.shear_force) << k;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(a->particles().x[i], b->particles().x[i]) << i;
+    EXPECT_EQ(a->particles().z[i], b->particles().z[i]) << i;
+    EXPECT_EQ(a->particles().vz[i], b->particles().vz[i]) << i;
+  }
+}

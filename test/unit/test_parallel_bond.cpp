@@ -140,15 +140,26 @@ TEST(ParallelBond, TheMomentContributionFactorScalesTheMomentsInTheStresses) {
   }
 }
 
+#include <memory>
+
 #include "agri_machine_stack/dem/simulation.hpp"
 
-TEST(ParallelBond, BondedClodsInASimulationAndTheirClusters) {
+namespace {
+/// A simulation of one soil species (index 0) without gravity.
+std::unique_ptr<Simulation> weightlessSoil() {
   MaterialTable m;
   const int s = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
   m.setInteraction(s, s, {0.6, 0.5, 0.0});
   SimulationOptions o;
   o.gravity = Vec3::Zero();
-  Simulation sim(m, o);
+  return std::make_unique<Simulation>(m, o);
+}
+}  // namespace
+
+TEST(ParallelBond, BondedClodsInASimulationAndTheirClusters) {
+  const auto owner = weightlessSoil();
+  Simulation& sim = *owner;
+  const int s = 0;
   // Two clods of 3 touching particles, 5 cm apart, flying apart at 0.2 m/s each.
   for (int c = 0; c < 2; ++c) {
     for (int k = 0; k < 3; ++k) {
@@ -173,10 +184,11 @@ TEST(ParallelBond, BondedClodsInASimulationAndTheirClusters) {
   EXPECT_EQ(after[0], after[2]);
 }
 
-TEST(ParallelBond, EachParticleListsItsBondsInBondOrder) {
-  // The bond pass adds each particle's bond loads from this list. A chain 0-1-2 and a bond
-  // 3-0 added last, whose i end is 0 (a bond's i is its lower index): particle 0 is the i end
-  // of bonds 0 and 2, particle 1 the j end of bond 0 and the i end of bond 1.
+TEST(ParallelBond, EachParticleListsItsIntactBondsInBondOrder) {
+  // The bond pass runs over this list and adds each particle's bond loads from it. A chain
+  // 0-1-2 and a bond 3-0 added last, whose i end is 0 (a bond's i is its lower index):
+  // particle 0 is the i end of bonds 0 and 2, particle 1 the j end of bond 0 and the i end of
+  // bond 1.
   MaterialTable m;
   const int s = m.addSpecies({"soil", 1280.0, 6e7, 0.38});
   m.setInteraction(s, s, {0.6, 0.5, 0.0});
@@ -185,15 +197,58 @@ TEST(ParallelBond, EachParticleListsItsBondsInBondOrder) {
   sim.addBond(0, 1, params());
   sim.addBond(1, 2, params());
   sim.addBond(3, 0, params());
-  const auto& of = sim.topology().bondsOfParticles(4);
+  const auto& of = sim.topology().intactBonds(4);
+  EXPECT_EQ(of.bonds, (std::vector<uint32_t>{0, 1, 2}));
   EXPECT_EQ(of.start, (std::vector<uint32_t>{0, 2, 4, 5, 6}));
-  // Entries 2 q + side: 0 = bond 0's i, 5 = bond 2's j, ...
+  // Entries 2 r + side: 0 = bond 0's i, 5 = bond 2's j, ...
   EXPECT_EQ(of.list, (std::vector<uint32_t>{0, 4, 1, 2, 3, 5}));
   // A bond added afterwards is listed too.
   sim.addBond(2, 3, params());
-  const auto& again = sim.topology().bondsOfParticles(4);
+  const auto& again = sim.topology().intactBonds(4);
+  EXPECT_EQ(again.bonds, (std::vector<uint32_t>{0, 1, 2, 3}));
   EXPECT_EQ(again.start, (std::vector<uint32_t>{0, 2, 4, 6, 8}));
   EXPECT_EQ(again.list, (std::vector<uint32_t>{0, 4, 1, 2, 3, 6, 5, 7}));
+}
+
+TEST(ParallelBond, ABrokenBondLeavesTheListAtTheNextNeighbourBuild) {
+  // Two particles 1 mm apart on bond 0 (0-1), a third 0.1 m away on bond 1 (1-2, strong).
+  // Particle 0 flies off at 2 m/s: bond 0 breaks in tension within a few steps. It stays
+  // listed (its state says broken, and it adds nothing) until the neighbour list is built
+  // again; from then on the list holds bond 1 alone, r = 0 for both its ends.
+  const auto owner = weightlessSoil();
+  Simulation& sim = *owner;
+  const int s = 0;
+  sim.particles().add(Vec3(0.0, 0, 0), 0.005, 1280.0, s);
+  sim.particles().add(Vec3(0.011, 0, 0), 0.005, 1280.0, s);
+  sim.particles().add(Vec3(0.021, 0, 0), 0.005, 1280.0, s);
+  BondParameters weak = params(), strong = params();
+  weak.critical_normal = weak.critical_shear = 1e3;
+  strong.critical_normal = strong.critical_shear = 1e12;
+  sim.addBond(0, 1, weak);
+  sim.addBond(1, 2, strong);
+  sim.initialise();
+  sim.particles().setVelocity(0, Vec3(-2.0, 0, 0));
+  long steps = 0;
+  while (sim.topology().brokenBonds() == 0 && steps < 1000) {
+    sim.run(1);
+    ++steps;
+  }
+  ASSERT_EQ(sim.topology().brokenBonds(), 1u) << "after " << steps << " steps";
+  EXPECT_TRUE(sim.topology().bondStates()[0].broken);
+  const long builds = sim.neighbors().builds();
+  sim.run(1);
+  if (sim.neighbors().builds() == builds) {
+    EXPECT_EQ(sim.topology().intactBonds(3).bonds, (std::vector<uint32_t>{0, 1}));
+  }
+  while (sim.neighbors().builds() == builds && steps < 100000) {
+    sim.run(1);
+    ++steps;
+  }
+  sim.run(1);  // the step after the build lists the bonds anew
+  const auto& of = sim.topology().intactBonds(3);
+  EXPECT_EQ(of.bonds, (std::vector<uint32_t>{1}));
+  EXPECT_EQ(of.start, (std::vector<uint32_t>{0, 0, 1, 2}));
+  EXPECT_EQ(of.list, (std::vector<uint32_t>{0, 1}));
 }
 
 TEST(ParallelBond, MaterialTableBondsSpeciesPairsWithTheirOwnParameters) {

@@ -129,8 +129,9 @@ class Simulation {
   size_t bondTouching();
   /// The clumps and bonds, with each particle's clump: broken bonds, clusters, bond periods.
   const Topology& topology() const { return topo_; }
-  /// Bytes of a bond's loads in the step, on top of Topology::bytesPerBond().
-  static constexpr size_t bytesPerBondLoad() { return sizeof(BondLoad); }
+  /// Bytes an intact bond takes in the step, on top of Topology::bytesPerBond(): its loads and
+  /// its three entries in Topology::intactBonds (its index, and one for each end).
+  static constexpr size_t bytesPerBondLoad() { return sizeof(BondLoad) + 3 * sizeof(uint32_t); }
 
   /// Call after adding particles: fixes dt and the skin and builds the neighbour list.
   void initialise();
@@ -293,7 +294,9 @@ class Simulation {
     Vec3 force, torque_i, torque_j;  ///< on i (-force on j), this step
     bool active = false;
   };
-  std::vector<BondLoad> bond_out_;  ///< per bond, this step
+  std::vector<BondLoad> bond_out_;  ///< per intact bond (Topology::intactBonds), this step
+  bool bonds_broke_ = false;        ///< bonds broke since the intact ones were listed
+  long bonds_listed_at_ = -1;       ///< the neighbour build they were listed at
   bool pair_data_packed_ = false;   ///< this step's drift wrote them, and nothing moved since
   /// Adds the time since the last call to `phase` (when profiling).
   void lap(double StepProfile::*phase);

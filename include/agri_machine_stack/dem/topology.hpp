@@ -43,13 +43,15 @@ class Topology {
   /// lighter particle's mass, k A the bond's normal stiffness times its area); infinity
   /// when there are none.
   double shortestBondPeriod(const Particles& p) const;
-  /// The bonds of each of n particles, in bond order: particle k's entries are
-  /// list[start[k] .. start[k + 1]), each 2 q + side (side 0: k is bond q's i, 1: its j).
-  /// Built when first asked after the bonds, their ends or n changed.
-  struct BondsOfParticles {
-    std::vector<uint32_t> start, list;
+  /// The intact bonds, which the step runs over: `bonds` holds their indices in bond order;
+  /// particle k's entries are list[start[k] .. start[k + 1]), in bond order, each 2 r + side
+  /// (r indexing `bonds`; side 0: k is that bond's i, 1: its j). Built when first asked after
+  /// bonds were added, their ends or states were set, n changed, or noteBroken() was called.
+  /// Until then a bond that broke since is still listed; its state says it is broken.
+  struct IntactBonds {
+    std::vector<uint32_t> bonds, start, list;
   };
-  const BondsOfParticles& bondsOfParticles(size_t n) const;
+  const IntactBonds& intactBonds(size_t n) const;
 
  private:
   friend class Simulation;
@@ -61,6 +63,8 @@ class Topology {
   /// Moves clump members, clump_of and bond ends to new particle indices (i and j keep their
   /// sides: a bond's state is signed from i).
   void remap(const std::vector<uint32_t>& to_new);
+  /// Bonds broke, or their states were set: intactBonds() lists them anew when next asked.
+  void noteBroken() { intact_stale_ = true; }
 
   std::vector<Clump> clumps_;
   /// A bond's cylinder: what its constants are made from each step (BondConstants::make).
@@ -73,8 +77,8 @@ class Topology {
   std::vector<BondShape> shapes_;
   std::vector<BondParameters> params_;  ///< the distinct parameter sets, in order of first use
   std::vector<int32_t> clump_of_;       ///< per particle: clump index or -1
-  mutable BondsOfParticles of_particles_;
-  mutable bool of_particles_stale_ = true;
+  mutable IntactBonds intact_;
+  mutable bool intact_stale_ = true;
 };
 
 }  // namespace dem
