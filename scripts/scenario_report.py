@@ -427,6 +427,10 @@ def main():
             level = s.get(f"strip_surface_level_{when}_m")
             if level is not None:
                 fig[f"strip_surface_level_{when}_mm"] = 1000.0 * level
+        # Where the rest went (summaries from before 2026-12-24 do not give it).
+        for side in ("beside_plus_y", "beside_minus_y", "out_of_bin"):
+            if s.get(f"strip_soil_{side}_percent") is not None:
+                fig[f"strip_soil_{side}_percent"] = s[f"strip_soil_{side}_percent"]
     if machine == "vrt" and fig["strip_soil_kept_percent"] < STRIP_KEPT_WARN_PERCENT:
         warnings.append(f"only {fig['strip_soil_kept_percent']:.0f} % of the strip's tilled soil is still in the strip "
                         f"(a strip tiller keeps it; below {STRIP_KEPT_WARN_PERCENT:.0f} % the rotor dug the strip out, "
@@ -470,6 +474,15 @@ def main():
         if "strip_surface_level_before_mm" in fig and "strip_surface_level_after_mm" in fig:
             lines.append(f"| mean surface level of the strip, before / after, mm | "
                          f"{fig['strip_surface_level_before_mm']:.1f} / {fig['strip_surface_level_after_mm']:.1f} | |")
+        if "strip_soil_beside_plus_y_percent" in fig:
+            lines.append(f"| the rest: beside the strip to +y / to -y / out of the bin, % | "
+                         f"{fig['strip_soil_beside_plus_y_percent']:.1f} / {fig['strip_soil_beside_minus_y_percent']:.1f}"
+                         f" / {fig['strip_soil_out_of_bin_percent']:.1f} | |")
+        d = s.get("strip_soil_displacement_p10_p50_p90_m")
+        if d:
+            for axis in ("x", "y", "z"):
+                lines.append(f"| the strip's soil moved along {axis} (10th / 50th / 90th percentile by mass), mm | "
+                             + " / ".join(f"{1000 * v:.0f}" for v in d[axis]) + " | |")
     if machine == "cult":
         lines.append(f"| broken bonds | {fig['bonds_broken_percent']:.1f} % | |")
         lines.append(f"| mean driving torque, DEM / eqs (5)-(9) | {fig['dem_mean_drive_torque_nm']:.1f} / "

@@ -38,6 +38,8 @@ run:
   open_entry: 1                 # 1 (default) or 0: the x = 0 end wall is taken away before the pass, the rotor enters through the open end; a sill stays up to the pan's top, two diameters under the rotor (docs/dem_engine.md, "Soil bins")
   # open_furrow: 1              # 1 or 0 (default), plough bodies only: the last pass's open furrow is dug out beside the first body, one working width on its turning side, to the share's depth (docs/dem_engine.md, "Soil bins")
   # entry_length: 0.1           # m, default 0: the worked length (boxes, flatness lines, the strip's soil) starts at least this far into the bin: the entry zone the studies leave out of their frames
+  # open_exit: 1                # 1 or 0 (default): the x = length end wall is taken away too, with a sill as at the entry, and the tool drives on out of the bin (the frames then see no hole where it stops; docs/dem_engine.md, "Soil bins")
+  # exit_length: 0.22           # m, default 0: the worked length ends at least this far before the far end: the exit zone, where soil thrown on leaves the bin
   strip_width: 0.25             # m, default 0.25: worked strip for boxes and flatness (a plough group's is centred on what its bodies cut)
   box_length: 0.1               # m, default 0.1: straw measuring boxes along the strip (from where the blades reach in to R short of the end of the pass; flatness lines likewise)
 timestep:

@@ -13,7 +13,7 @@
 materials: materials_vrt.yaml   # bonded VRT soil: bonds fitted to the cone index 3.21e5 Pa and a clay's tension, c / 3
 seed: 1
 bed:
-  length: 0.82                  # m: entry zone 0.1, two 0.25 m frames, the rotor's radius and 20 mm to the far wall
+  length: 0.82                  # m: entry zone 0.1, two 0.25 m frames, the exit zone 0.22
   width: 0.45                   # m: the 250 mm strip and 100 mm each side
   tilled_depth: 0.15            # m, the study's tilled layer
   pan_depth: 0.05               # m
@@ -38,10 +38,12 @@ tool:
   start_x: -0.12                # m: the axis outside the bin, the blades 20 mm short of its open end
   y: 0.225                      # m: the strip in the middle
 run:
-  distance: 0.82                # m: the axis ends at 0.70 m, the blades 20 mm short of the far wall
+  distance: 1.06                # m: the axis ends at 0.94 m, the blades 20 mm past the open far end
   land_s: 0.1                   # s
   open_entry: 1                 # the rotor enters through the open end over a sill
   entry_length: 0.1             # m: the entry zone, left out of the frames
+  open_exit: 1                  # ... and drives on out of the open far end, over a sill
+  exit_length: 0.22             # m: the exit zone after the frames, a blade's reach (0.1) and 0.12 beyond
   strip_width: 0.25             # m, the study's strip
   box_length: 0.25              # m: the study's 0.25 x 0.25 m frames
 timestep:

@@ -68,15 +68,29 @@ BedInfo generateBed(Simulation& sim, const BedSpec& s, int tilled, int pan, int 
   return info;
 }
 
-std::shared_ptr<ToolMesh> openEntry(Simulation& sim, double width, double sill_top, int species) {
+namespace {
+// Moves the end wall at x = `x` (inward normal `inward` along x) far off, keeping its index,
+// and puts a sill plate across the bin there, from the floor to `sill_top`.
+std::shared_ptr<ToolMesh> openEnd(Simulation& sim, double x, double inward, double width,
+                                  double sill_top, int species, const char* name) {
   for (size_t k = 0; k < sim.walls().size(); ++k) {
     const PlaneWall& w = sim.walls()[k];
-    if (w.normal.x() > 0.99 && std::abs(w.point.x()) < 1e-12)
-      sim.moveWall(k, Vec3(-1e3, w.point.y(), w.point.z()), w.velocity);
+    if (w.normal.x() * inward > 0.99 && std::abs(w.point.x() - x) < 1e-12)
+      sim.moveWall(k, Vec3(x - inward * 1e3, w.point.y(), w.point.z()), w.velocity);
   }
   if (!(sill_top > 0)) return nullptr;
-  return plate(sim, "entry sill",
-               quad({0, 0, 0}, {0, width, 0}, {0, width, sill_top}, {0, 0, sill_top}), species);
+  return plate(sim, name, quad({x, 0, 0}, {x, width, 0}, {x, width, sill_top}, {x, 0, sill_top}),
+               species);
+}
+}  // namespace
+
+std::shared_ptr<ToolMesh> openEntry(Simulation& sim, double width, double sill_top, int species) {
+  return openEnd(sim, 0.0, 1.0, width, sill_top, species, "entry sill");
+}
+
+std::shared_ptr<ToolMesh> openExit(Simulation& sim, double length, double width, double sill_top,
+                                   int species) {
+  return openEnd(sim, length, -1.0, width, sill_top, species, "exit sill");
 }
 
 std::optional<double> meanHeight(const Heightmap& h) {

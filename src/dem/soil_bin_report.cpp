@@ -77,10 +77,22 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
   j["entry_sill_top_m"] = opt(sill_top_);
+  j["exit_sill_top_m"] = opt(exit_sill_top_);
   j["open_furrow_particles_dug"] = cfg_.open_furrow ? nlohmann::json(furrow_removed_) : nullptr;
   j["soil_moving_percent_at_measure"] = r.soil_moving_percent;
   j["strip_soil_before_kg"] = strip_.massBefore();
   j["strip_soil_kept_percent"] = opt(r.strip_kept_percent);
+  if (const auto& w = r.strip_whereabouts) {
+    j["strip_soil_beside_plus_y_percent"] = w->beside_plus_y;
+    j["strip_soil_beside_minus_y_percent"] = w->beside_minus_y;
+    j["strip_soil_out_of_bin_percent"] = w->out_of_bin;
+    const auto& d = w->displacement;
+    j["strip_soil_displacement_p10_p50_p90_m"] = {{"x", d[0]}, {"y", d[1]}, {"z", d[2]}};
+  } else {
+    for (const char* k : {"strip_soil_beside_plus_y_percent", "strip_soil_beside_minus_y_percent",
+                          "strip_soil_out_of_bin_percent", "strip_soil_displacement_p10_p50_p90_m"})
+      j[k] = nullptr;
+  }
   j["strip_surface_level_before_m"] = opt(strip_level_before_);
   j["strip_surface_level_after_m"] = opt(r.strip_level_after);
   if (!r.slices.empty()) {

@@ -78,7 +78,7 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
         "blade_width", "rpm", "speed", "depth", "start_x", "y"}},
       {"run",
        {"distance", "land_s", "strip_width", "box_length", "open_entry", "entry_length",
-        "open_furrow"}},
+        "open_exit", "exit_length", "open_furrow"}},
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
       {"output",
        {"dir", "bed_cache", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s",
@@ -208,7 +208,15 @@ SoilBinConfig readSoilBinConfig(const std::string& file) {
       << " m bin, not " << c.entry_length;
     throw DemError(m.str());
   }
+  c.exit_length = num(run, "exit_length", c.exit_length, file, "run");
+  if (!(c.exit_length >= 0) || !(c.entry_length + c.exit_length < bed.length)) {
+    std::ostringstream m;
+    m << file << ": run.exit_length must be >= 0 m and leave some of the " << bed.length
+      << " m bin after the " << c.entry_length << " m entry zone, not " << c.exit_length;
+    throw DemError(m.str());
+  }
   c.open_entry = num(run, "open_entry", 1.0, file, "run") != 0.0;
+  c.open_exit = num(run, "open_exit", 0.0, file, "run") != 0.0;
   c.open_furrow = num(run, "open_furrow", 0.0, file, "run") != 0.0;
   if (!(c.distance > 0)) throw DemError(file + ": run.distance must be > 0 m");
   if (!(c.land_s >= 0)) throw DemError(file + ": run.land_s must be >= 0 s");
@@ -480,6 +488,11 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
                    "end, and a bonded bed can slide out through it (a deeper pan keeps one)\n";
     }
   }
+  // With the far end open too, the tool drives on out of the bin over a second sill.
+  if (cfg_.open_exit) {
+    const double sill = std::min(bed.pan_depth, rotor_.z_bottom - 4 * bed.radius_max);
+    if (openExit(sim, bed.length, bed.width, sill, tool_)) exit_sill_top_ = sill;
+  }
   // Soil or straw thrown more than 1 m from the bin (or 1 m above its surface: it would land
   // long after the measurement) is lost, as atoms leaving a LIGGGHTS box.
   sim.setDomain(Vec3(-1.0, -1.0, -0.05),
@@ -515,7 +528,7 @@ void SoilBinRun::initialiseBonded(Simulation& sim) const {
 
 std::pair<double, double> SoilBinRun::workedX() const {
   return {std::max(cfg_.entry_length, rotor_.x0 + rotor_.radius),
-          std::min(cfg_.bed.length, rotor_.x0 + cfg_.distance - rotor_.back())};
+          std::min(cfg_.bed.length - cfg_.exit_length, rotor_.x0 + cfg_.distance - rotor_.back())};
 }
 
 std::vector<double> SoilBinRun::tracerMassInBoxes() const {
@@ -672,6 +685,7 @@ SoilBinResults SoilBinRun::measure() const {
                                                 : std::nullopt);
   }
   r.strip_kept_percent = strip_.keptPercent(p);
+  r.strip_whereabouts = strip_.whereabouts(p, sim_->lostParticles().flags());
   {
     const std::vector<uint8_t>& lost = sim_->lostParticles().flags();
     double moving = 0.0, soil = 0.0;

@@ -23,10 +23,12 @@ StripSoil::StripSoil(const Particles& p, const std::vector<int>& species, const 
                      const Box& band)
     : band_(band) {
   marked_.assign(idSpan(p), 0);
+  at_.assign(marked_.size(), Vec3::Zero());
   for (size_t i = 0; i < p.size(); ++i) {
     if (!isOneOf(p.species[i], species)) continue;
     if (!worked.contains(p.position(i))) continue;
     marked_[p.id[i]] = 1;
+    at_[p.id[i]] = p.position(i);
     mass_before_ += p.mass[i];
     ++count_before_;
   }
@@ -40,6 +42,49 @@ std::optional<double> StripSoil::keptPercent(const Particles& p) const {
     if (id < marked_.size() && marked_[id] && band_.contains(p.position(i))) kept += p.mass[i];
   }
   return 100.0 * kept / mass_before_;
+}
+
+std::optional<StripSoil::Whereabouts> StripSoil::whereabouts(
+    const Particles& p, const std::vector<uint8_t>& lost) const {
+  if (count_before_ == 0 || mass_before_ <= 0) return std::nullopt;
+  Whereabouts w;
+  std::array<std::vector<std::pair<double, double>>, 3> moved;  // (displacement, mass)
+  double in_bin = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const uint32_t id = p.id[i];
+    if (id >= marked_.size() || !marked_[id] || (i < lost.size() && lost[i])) continue;
+    const Vec3 x = p.position(i);
+    if (x.x() < band_.x0 || x.x() >= band_.x1) continue;  // out of the bin: counted below
+    const double m = p.mass[i];
+    in_bin += m;
+    if (band_.contains(x)) {
+      w.kept += m;
+    } else if (x.y() >= band_.y1) {
+      w.beside_plus_y += m;
+    } else if (x.y() < band_.y0) {
+      w.beside_minus_y += m;
+    }  // above or below the band's heights: neither beside nor out (not with its -1..10 m)
+    const Vec3 d = x - at_[id];
+    for (int k = 0; k < 3; ++k) moved[k].emplace_back(d[k], m);
+  }
+  const double to_percent = 100.0 / mass_before_;
+  w.kept *= to_percent;
+  w.beside_plus_y *= to_percent;
+  w.beside_minus_y *= to_percent;
+  w.out_of_bin = 100.0 * (mass_before_ - in_bin) / mass_before_;
+  for (int k = 0; k < 3; ++k) {
+    auto& v = moved[k];
+    std::sort(v.begin(), v.end());
+    const std::array<double, 3> at{0.1, 0.5, 0.9};
+    size_t j = 0;
+    double cum = 0.0;
+    for (int q = 0; q < 3 && !v.empty(); ++q) {
+      // The first displacement at which the mass below it reaches the share asked.
+      while (j + 1 < v.size() && cum + v[j].second < at[q] * in_bin) cum += v[j++].second;
+      w.displacement[k][q] = v[j].first;
+    }
+  }
+  return w;
 }
 
 FurrowSlice::FurrowSlice(const Particles& p, const std::vector<int>& species, const Box& slice) {

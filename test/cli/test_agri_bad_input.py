@@ -39,6 +39,10 @@ class BadInput(Base):
             ("box_length: 0.05", "box_length: 0.05, entry_length: -0.01",
              ["run.entry_length must be >= 0 m and shorter than the 0.16 m bin, not -0.01"]),
             ("box_length: 0.05", "box_length: 0.05, entry_length: 0.2", ["run.entry_length", "not 0.2"]),
+            ("box_length: 0.05", "box_length: 0.05, exit_length: -0.02",
+             ["run.exit_length must be >= 0 m and leave some of the 0.16 m bin", "not -0.02"]),
+            ("box_length: 0.05", "box_length: 0.05, entry_length: 0.1, exit_length: 0.06",
+             ["run.exit_length", "after the 0.1 m entry zone, not 0.06"]),
             ("box_length: 0.05", "box_length: 0.05, open_furrow: 1",
              ["run.open_furrow = 1 is for plough bodies (tool.plough)"]),
         ]

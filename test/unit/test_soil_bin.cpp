@@ -189,6 +189,39 @@ TEST(SoilBin, TheOpenEntryKeepsASillThatHoldsTheSoilBelowIt) {
   EXPECT_DOUBLE_EQ(open.walls()[0].point.x(), -1e3);
 }
 
+TEST(SoilBin, TheOpenExitKeepsASillAtTheFarEnd) {
+  // The same 0.2 x 0.1 m bin; one sphere heads out through the far end (x = 0.2) at 1 m/s at
+  // half the 20 mm sill's height, one 30 mm up.
+  SimulationOptions o;
+  o.gravity = Vec3::Zero();
+  const MaterialTable m = vrt();
+  Simulation sim(m, o);
+  const int soil = m.index("tilled"), steel = m.index("tool");
+  sim.addWall({Vec3::Zero(), Vec3::UnitZ(), steel, Vec3::Zero()});
+  sim.addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
+  sim.addWall({Vec3(0.2, 0, 0), -Vec3::UnitX(), steel, Vec3::Zero()});
+  const double r = 0.005;
+  sim.particles().add(Vec3(0.18, 0.05, 0.01), r, 1280.0, soil, Vec3(1, 0, 0));
+  sim.particles().add(Vec3(0.18, 0.05, 0.03), r, 1280.0, soil, Vec3(1, 0, 0));
+  const auto sill = openExit(sim, 0.2, 0.1, 0.02, steel);
+  ASSERT_NE(sill, nullptr);
+  EXPECT_DOUBLE_EQ(sim.walls()[1].point.x(), 0.0);  // the start stays
+  EXPECT_DOUBLE_EQ(sim.walls()[2].point.x(), 0.2 + 1e3);
+  Vec3 lo, hi;
+  sill->worldBounds(lo, hi);
+  EXPECT_NEAR(lo.x(), 0.2, 1e-12);
+  EXPECT_NEAR(hi.x(), 0.2, 1e-12);
+  EXPECT_NEAR(hi.z(), 0.02, 1e-12);
+  sim.initialise();
+  sim.run(static_cast<long>(std::ceil(0.04 / sim.dt())));
+  const Particles& p = sim.particles();
+  const size_t low = p.z[0] < p.z[1] ? 0 : 1, high = 1 - low;
+  EXPECT_LT(p.x[low], 0.2 - r);  // bounced back in off the sill
+  EXPECT_LT(p.vx[low], 0.0);
+  EXPECT_GT(p.x[high], 0.2 + r);  // over it and out
+  EXPECT_DOUBLE_EQ(p.vx[high], 1.0);
+}
+
 TEST(SoilBin, DigOutRemovesWhatLiesInTheRegionAndKeepsTheRest) {
   // A row of ten 5 mm spheres 12 mm apart along x (x = 0.006 .. 0.114), two of them heavier:
   // the box x in [0.035, 0.07) holds the three at x = 0.042, 0.054 and 0.066.

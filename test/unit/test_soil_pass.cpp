@@ -226,6 +226,12 @@ TEST(SoilPass, TheEntryZoneIsLeftOutOfTheWorkedLengthAndTheStripsSoilIsCounted) 
   const nlohmann::json j = entry.summary(entry.measure());
   EXPECT_GT(j["strip_soil_before_kg"].get<double>(), 0.0);
   EXPECT_NEAR(j["strip_soil_kept_percent"].get<double>(), 100.0, 1e-9);
+  EXPECT_DOUBLE_EQ(j["strip_soil_beside_plus_y_percent"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["strip_soil_beside_minus_y_percent"].get<double>(), 0.0);
+  EXPECT_NEAR(j["strip_soil_out_of_bin_percent"].get<double>(), 0.0, 1e-9);
+  for (const char* axis : {"x", "y", "z"})
+    for (double d : j["strip_soil_displacement_p10_p50_p90_m"][axis].get<std::vector<double>>())
+      EXPECT_DOUBLE_EQ(d, 0.0) << axis;
   EXPECT_NEAR(j["strip_surface_level_after_m"].get<double>(),
               j["strip_surface_level_before_m"].get<double>(), 1e-3);
   // Its blades reach 20 mm under a surface about 40 mm high: 20 mm above the floor, less than
@@ -244,6 +250,35 @@ TEST(SoilPass, TheEntryZoneIsLeftOutOfTheWorkedLengthAndTheStripsSoilIsCounted) 
   }
   // The tiny bed's surface lies near its 40 mm of soil.
   EXPECT_NEAR(j["strip_surface_level_before_m"].get<double>(), 0.04, 0.01);
+}
+
+TEST(SoilPass, AnOpenExitLetsTheToolDriveOutAndItsZoneIsLeftOutOfTheWorkedLength) {
+  // The tiny bin is 0.16 m long. A pass of 0.32 m takes the axis from -0.06 to 0.26 m: the
+  // blades (R = 0.05 m) end 0.05 m past the open far end. The worked length ends exit_length
+  // (0.05 m) before the far end, at 0.11 m, not at the end of the pass (0.21 m, past the bin).
+  SoilBinRun run(loadSoilBinConfig(
+      scenario("exit", ", entry_length: 0.02, open_exit: 1, exit_length: 0.05", 0.32)));
+  run.prepare();
+  EXPECT_DOUBLE_EQ(run.workedX().first, 0.02);
+  EXPECT_NEAR(run.workedX().second, 0.11, 1e-12);
+  for (const auto& b : run.boxes()) EXPECT_LE(b.x1, 0.11 + 1e-12);
+  // Both end walls are gone (moved 1 km off, their indices kept); the side walls stay.
+  int ends = 0;
+  for (const auto& w : run.sim().walls()) {
+    if (std::abs(w.normal.x()) > 0.99) {
+      ++ends;
+      EXPECT_GT(std::abs(w.point.x()), 999.0);
+    }
+  }
+  EXPECT_EQ(ends, 2);
+  // Without open_exit the far wall stays where the bin ends.
+  SoilBinRun closed(loadSoilBinConfig(scenario("closed", ", exit_length: 0.05", 0.32)));
+  closed.prepare();
+  bool far_wall = false;
+  for (const auto& w : closed.sim().walls())
+    far_wall = far_wall || (w.normal.x() < -0.99 && std::abs(w.point.x() - 0.16) < 1e-12);
+  EXPECT_TRUE(far_wall);
+  EXPECT_NEAR(closed.workedX().second, 0.11, 1e-12);
 }
 
 namespace {

@@ -43,6 +43,43 @@ TEST(StripSoil, KeepsWhatStaysInTheStripsBandAndLosesWhatLeavesIt) {
   EXPECT_NEAR(*s.keptPercent(p), 100.0 * (massOf(0.004) + massOf(0.006)) / before, 1e-9);
 }
 
+TEST(StripSoil, WhereaboutsSplitTheStripsSoilAndGiveItsDisplacementByMass) {
+  // Five equal 5 mm spheres in the worked strip (y in [0.1, 0.35), x in [0.1, 0.6)), each 20 %
+  // of its mass. After the pass: one stays, one is thrown 0.15 m to +y beside the strip, one
+  // 0.1 m to -y beside it, one 0.3 m back out of the open start (x < 0), one flagged lost.
+  const Box worked{0.1, 0.6, 0.1, 0.35, -1.0, 10.0};
+  const Box band{0.0, 0.8, 0.1, 0.35, -1.0, 10.0};
+  Particles p;
+  for (double x : {0.15, 0.25, 0.35, 0.20, 0.45}) p.add({x, 0.2, 0.1}, 0.005, kDensity, kTilled);
+  const StripSoil s(p, {kTilled}, worked, band);
+  p.y[1] = 0.35;  // 0.15 m to +y: beside the strip (the band's y1 is not in it)
+  p.y[2] = 0.08;  // 0.12 m to -y
+  p.x[3] = -0.1;  // 0.3 m back, out of the bin
+  std::vector<uint8_t> lost(p.size(), 0);
+  lost[4] = 1;
+  const auto w = s.whereabouts(p, lost);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NEAR(w->kept, 20.0, 1e-9);
+  EXPECT_NEAR(w->beside_plus_y, 20.0, 1e-9);
+  EXPECT_NEAR(w->beside_minus_y, 20.0, 1e-9);
+  EXPECT_NEAR(w->out_of_bin, 40.0, 1e-9);
+  // The three still in the bin moved y by 0, +0.15 and -0.12 m: by mass, the 10th percentile
+  // is the lowest (-0.12), the median 0 and the 90th the highest (+0.15); x and z did not move.
+  EXPECT_NEAR(w->displacement[1][0], -0.12, 1e-12);
+  EXPECT_NEAR(w->displacement[1][1], 0.0, 1e-12);
+  EXPECT_NEAR(w->displacement[1][2], 0.15, 1e-12);
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_NEAR(w->displacement[0][q], 0.0, 1e-12);
+    EXPECT_NEAR(w->displacement[2][q], 0.0, 1e-12);
+  }
+  // The marks follow the ids when the engine reorders its arrays (the flags go with them).
+  p.permute({4, 3, 2, 1, 0});
+  std::vector<uint8_t> lost2(p.size(), 0);
+  lost2[0] = 1;
+  EXPECT_NEAR(s.whereabouts(p, lost2)->beside_plus_y, 20.0, 1e-9);
+  EXPECT_FALSE(StripSoil().whereabouts(p).has_value());
+}
+
 TEST(StripSoil, NothingInTheStripGivesNoShare) {
   Particles p;
   p.add({0.05, 0.05, 0.05}, 0.005, kDensity, kTilled);

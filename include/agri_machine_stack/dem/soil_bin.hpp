@@ -43,6 +43,12 @@ BedInfo generateBed(Simulation& sim, const BedSpec& spec, int tilled, int pan, i
 /// open end. Returns the sill (null for none).
 std::shared_ptr<ToolMesh> openEntry(Simulation& sim, double width, double sill_top, int species);
 
+/// Opens the bin's far end (the x = `length` end wall) as openEntry opens its start, for a tool
+/// to drive on out of the bin: the measuring frames then see the pass as a field does, not the
+/// hole a tool leaves where it stops. Returns the sill (null for none).
+std::shared_ptr<ToolMesh> openExit(Simulation& sim, double length, double width, double sill_top,
+                                   int species);
+
 /// Digs out, before the bed is bonded, the free particles whose centres lie in `region`
 /// (a plough's open furrow: the soil the last pass turned out of it). The others keep their
 /// order and state; ids are given anew in that order (0, 1, ...), so per-particle data kept by

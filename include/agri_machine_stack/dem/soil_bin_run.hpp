@@ -57,7 +57,12 @@ struct SoilBinConfig {
   /// The worked length (boxes, flatness lines, the strip's soil) starts this far into the bin
   /// at least (m): the entry zone the studies leave out of their frames.
   double entry_length = 0.0;
+  /// ... and ends this far before the bin's far end at most (m): the exit zone, where soil
+  /// thrown on by the tool leaves the bin instead of landing (with open_exit).
+  double exit_length = 0.0;
   bool open_entry = true;
+  /// The far end wall goes too, for a sill (run.open_exit): the tool drives on out of the bin.
+  bool open_exit = false;
   /// Plough bodies: dig out the last pass's open furrow beside the first body (run.open_furrow).
   bool open_furrow = false;
   std::string dir = "results/dem";
@@ -115,6 +120,8 @@ struct SoilBinResults {
   /// VRT: the share of the worked strip's tilled soil mass still in the strip's band after the
   /// pass (StripSoil; none: no tilled soil in the strip), and the strip's mean surface level.
   std::optional<double> strip_kept_percent, strip_level_after;
+  /// Where the strip's soil went (StripSoil::whereabouts; none: no tilled soil in the strip).
+  std::optional<StripSoil::Whereabouts> strip_whereabouts;
   /// The bed's soil mass share (%) still faster than output.surface_max_speed when measured:
   /// the heightmap leaves it out, so a large share (a bed still ringing) empties the surface.
   double soil_moving_percent = 0.0;
@@ -199,6 +206,7 @@ class SoilBinRun {
   StripSoil strip_;                  ///< the worked strip's tilled soil before the pass
   std::vector<FurrowSlice> slices_;  ///< a plough group's slices, body by body
   std::optional<double> strip_level_before_;
+  std::optional<double> exit_sill_top_;  ///< the open exit's sill (m); none: closed or no sill
   std::optional<double> sill_top_;  ///< the open entry's sill (m above the floor); none: no sill
   std::vector<double> tracerMassInBoxes() const;
   /// Everything after the bed is poured (or restored from the cache): Q6, bonds, tracers,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -29,8 +30,22 @@ class StripSoil {
   /// longer in the simulation (thrown out of the domain) is not kept. None: nothing marked.
   std::optional<double> keptPercent(const Particles& p) const;
 
+  /// Where the marked soil went (shares in % of massBefore, summing to 100): still in the band
+  /// (keptPercent), beside it to +y or to -y within the band's length, or out of the bin (past
+  /// either end of the band, or no longer in the simulation, or flagged in `lost`, by particle
+  /// index as LostParticles::flags). With the mass-weighted 10th, 50th and 90th percentiles of
+  /// the displacement along x, y and z (m) of the marked soil still in the bin: a rotor that
+  /// throws its strip's soil to one side or behind it shows it here. None: nothing marked.
+  struct Whereabouts {
+    double kept = 0, beside_plus_y = 0, beside_minus_y = 0, out_of_bin = 0;
+    std::array<std::array<double, 3>, 3> displacement{};  ///< [x, y, z][p10, p50, p90]
+  };
+  std::optional<Whereabouts> whereabouts(const Particles& p,
+                                         const std::vector<uint8_t>& lost = {}) const;
+
  private:
   std::vector<char> marked_;  ///< by particle id
+  std::vector<Vec3> at_;      ///< where each marked particle was, by particle id
   Box band_{0, 0, 0, 0, 0, 0};
   double mass_before_ = 0.0;
   size_t count_before_ = 0;
