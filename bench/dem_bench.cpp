@@ -50,6 +50,7 @@ Case vrtStudyPass(const std::string& scenario, const std::string& dir, double di
   SoilBinConfig cfg = loadSoilBinConfig(scenario);
   cfg.dir = dir + "/vrt_study_depth";
   cfg.distance = distance;
+  cfg.sim.profile = true;  // where its step goes (a few clock reads per step)
   std::filesystem::create_directories(cfg.dir);
   omp_set_num_threads(threads);
   SoilBinRun run(cfg);
@@ -79,7 +80,7 @@ Case vrtStudyPass(const std::string& scenario, const std::string& dir, double di
          steps,
          0.0,
          0.0,
-         StepProfile(),
+         sim.profile(),  // from pass.begin(), which resets it
          sim.topology().bondCount()};
   c.ours = c.n * static_cast<double>(steps) / sec;
   c.simulated_s = pass.passTime();
@@ -415,7 +416,7 @@ int main(int argc, char** argv) {
     }
     const StepProfile& pr = c.profile;
     if (!(pr.total() > 0)) {
-      row["profile_fraction"] = nullptr;  // vrt_study_depth: the scenario runs unprofiled
+      row["profile_fraction"] = nullptr;
     } else {
       row["profile_fraction"] = {
           {"pairs", pr.pairs / pr.total()},           {"bonds", pr.bonds / pr.total()},

@@ -58,3 +58,4 @@ output:
   vtk_frames: 4                 # default 4 during the pass, plus the final frame
   progress_s: 2.0               # s of wall time between progress lines, default 2
   checkpoint_every_s: 0.05      # s simulated, default 0.05: checkpoint.ckpt, kept as the last good one at a blow-up (0: off)
+  # profile: 1                  # 1 or 0 (default): time the step's phases; the summary gives step_profile_fraction (integration, neighbours, pairs, bonds, walls, tools) and step_profile_s

@@ -82,7 +82,7 @@ void checkKeys(const YAML::Node& sc, const std::string& file) {
       {"timestep", {"rayleigh_fraction", "dt", "max_speed", "reorder_every"}},
       {"output",
        {"dir", "bed_cache", "heightmap_cell", "surface_max_speed", "vtk_frames", "progress_s",
-        "checkpoint_every_s"}},
+        "checkpoint_every_s", "profile"}},
       {"active_region", {"margin", "rest_speed", "update_every"}},
       {"seeding",
        {"diameter", "density", "clearance", "settle_s", "in_flight", "row", "spacing", "rest_speed",
@@ -232,6 +232,7 @@ SoilBinConfig readSoilBinConfig(const std::string& file) {
   c.surface_max_speed = num(out, "surface_max_speed", c.surface_max_speed, file, "output");
   c.vtk_frames = static_cast<int>(whole(out, "vtk_frames", c.vtk_frames, file, "output", 0, 1e5));
   c.progress_s = num(out, "progress_s", c.progress_s, file, "output");
+  c.sim.profile = num(out, "profile", 0.0, file, "output") != 0.0;
   c.checkpoint_every_s = num(out, "checkpoint_every_s", c.checkpoint_every_s, file, "output");
   if (const YAML::Node sd = sc["seeding"]) {
     SoilBinConfig::Seeding g;

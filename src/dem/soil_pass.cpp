@@ -59,6 +59,8 @@ void SoilPass::begin() {
   tool_ << "t_s,force_x_n,force_y_n,force_z_n,axis_torque_nm,power_w\n";
   // The same per blade (the URDF's blade links): the soil's force and axis torque on each.
   parts_ << "t_s,part,link,force_x_n,force_y_n,force_z_n,axis_torque_nm\n";
+  run_.sim().resetProfile();
+  builds0_ = run_.sim().neighbors().builds();
 }
 
 nlohmann::json SoilPass::state() {
@@ -191,6 +193,8 @@ void SoilPass::restore(const nlohmann::json& j, const std::string& file,
   last_ckpt_t_ = run_.sim().time();
   last_ckpt_path_ = checkpoint;
   resumed_from_ = checkpoint + " (t = " + std::to_string(run_.sim().time()) + " s)";
+  run_.sim().resetProfile();
+  builds0_ = run_.sim().neighbors().builds();
 }
 
 double SoilPass::passTime() const { return run_.sim().time() - t0_; }
@@ -349,6 +353,22 @@ nlohmann::json SoilPass::finish(SoilBinResults* results) {
   j["rotor_rpm"] = pass_steps_ ? nlohmann::json(omega_sum_ / pass_steps_ * 30.0 / M_PI)
                                : nlohmann::json(nullptr);
   j["pass_steps"] = pass_steps_;
+  j["step_profile"] = nullptr;
+  if (run_.sim().options().profile) {
+    // Where this run's steps went (output.profile): the shares of the engine's own clock, from
+    // begin() or the resume on.
+    const StepProfile& pr = run_.sim().profile();
+    const double all = std::max(1e-300, pr.total());
+    j["step_profile"] = {{"integration", pr.integration / all},
+                         {"neighbours", pr.neighbours / all},
+                         {"pairs", pr.pairs / all},
+                         {"bonds", pr.bonds / all},
+                         {"walls", pr.walls / all},
+                         {"tools", pr.tools / all},
+                         {"timed_s", pr.total()},
+                         {"steps", pr.steps},
+                         {"neighbour_builds", run_.sim().neighbors().builds() - builds0_}};
+  }
   j["vtk_frames_written"] = frame_;
   j["resumed_from"] =
       resumed_from_.empty() ? nlohmann::json(nullptr) : nlohmann::json(resumed_from_);

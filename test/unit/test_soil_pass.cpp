@@ -127,6 +127,40 @@ TEST(SoilPass, LiftsAfterTheDistanceLandsAndBalancesThePower) {
   for (const char* f : {"frame_0.vtk", "frame_1.vtk", "frame_final.vtk", "final.ckpt"})
     EXPECT_TRUE(std::filesystem::exists(run.config().dir + "/" + f)) << f;
   EXPECT_TRUE(j.at("resumed_from").is_null());
+  EXPECT_TRUE(j.at("step_profile").is_null());  // output.profile is off by default
+}
+
+TEST(SoilPass, OutputProfileSaysWhereThePassStepsWent) {
+  std::string file = scenario("profiled");
+  {
+    std::string text = slurp(file);
+    text.replace(text.find("vtk_frames: 2"), 13, "vtk_frames: 0, profile: 1");
+    std::ofstream(file) << text;
+  }
+  SoilBinRun run(loadSoilBinConfig(file));
+  run.prepare();
+  SoilPass pass(run, byScenario(run), options(run));
+  pass.begin();
+  const double t0 = run.sim().time(), dt = run.sim().dt();
+  while (pass.phase() != SoilPass::Phase::kDone) pass.advanceTo(run.sim().time() + 0.01);
+  const nlohmann::json j = pass.finish();
+  const nlohmann::json& pr = j.at("step_profile");
+  ASSERT_TRUE(pr.is_object()) << j.dump();
+  // The phases share the timed steps: each in [0, 1], summing to 1; the pour before begin()
+  // is not in them, the pass and its landing are, step for step.
+  double sum = 0.0;
+  for (const char* k : {"integration", "neighbours", "pairs", "bonds", "walls", "tools"}) {
+    const double f = pr.at(k).get<double>();
+    EXPECT_GE(f, 0.0) << k;
+    EXPECT_LE(f, 1.0) << k;
+    sum += f;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  EXPECT_GT(pr.at("pairs").get<double>(), 0.0);
+  EXPECT_GT(pr.at("tools").get<double>(), 0.0);  // the rotor works the bed
+  EXPECT_EQ(pr.at("steps").get<long>(), std::lround((run.sim().time() - t0) / dt));
+  EXPECT_GT(pr.at("timed_s").get<double>(), 0.0);
+  EXPECT_GE(pr.at("neighbour_builds").get<long>(), 1);  // the thrown soil moves past the skin
 }
 
 TEST(SoilPass, AResumedPassEndsAsTheUninterruptedOne) {

@@ -109,6 +109,7 @@ class SoilPass {
   Phase phase_ = Phase::kPass;
   double t0_ = 0.0, land_until_ = 0.0, next_ckpt_ = 0.0, last_ckpt_t_ = -1.0;
   long sample_every_ = 1, pass_steps_ = 0, steps_ = 0, steps_this_run_ = 0;
+  long builds0_ = 0;  ///< neighbour builds before begin() or the resume (step_profile)
   long speed_n_ = 0, frame_ = 0;
   double torque_sum_ = 0.0, power_sum_ = 0.0, active_sum_ = 0.0, speed_sum_ = 0.0, omega_sum_ = 0.0;
   Vec3 force_sum_ = Vec3::Zero(), moment_sum_ = Vec3::Zero();
