@@ -427,6 +427,9 @@ def main():
             level = s.get(f"strip_surface_level_{when}_m")
             if level is not None:
                 fig[f"strip_surface_level_{when}_mm"] = 1000.0 * level
+        for when in ("before", "after"):
+            if s.get(f"strip_soil_porosity_{when}") is not None:
+                fig[f"strip_soil_porosity_{when}"] = s[f"strip_soil_porosity_{when}"]
         # Where the rest went (summaries from before 2026-12-24 do not give it).
         for side in ("beside_plus_y", "beside_minus_y", "out_of_bin"):
             if s.get(f"strip_soil_{side}_percent") is not None:
@@ -474,6 +477,9 @@ def main():
         if "strip_surface_level_before_mm" in fig and "strip_surface_level_after_mm" in fig:
             lines.append(f"| mean surface level of the strip, before / after, mm | "
                          f"{fig['strip_surface_level_before_mm']:.1f} / {fig['strip_surface_level_after_mm']:.1f} | |")
+        if "strip_soil_porosity_before" in fig and "strip_soil_porosity_after" in fig:
+            lines.append(f"| porosity of the strip's soil, pan to surface, before / after | "
+                         f"{fig['strip_soil_porosity_before']:.3f} / {fig['strip_soil_porosity_after']:.3f} | |")
         if "strip_soil_beside_plus_y_percent" in fig:
             lines.append(f"| the rest: beside the strip to +y / to -y / out of the bin, % | "
                          f"{fig['strip_soil_beside_plus_y_percent']:.1f} / {fig['strip_soil_beside_minus_y_percent']:.1f}"

@@ -94,6 +94,8 @@ nlohmann::json SoilBinRun::summary(const SoilBinResults& r) const {
       j[k] = nullptr;
   }
   j["strip_surface_level_before_m"] = opt(strip_level_before_);
+  j["strip_soil_porosity_before"] = opt(strip_porosity_before_);
+  j["strip_soil_porosity_after"] = opt(r.strip_porosity_after);
   j["strip_surface_level_after_m"] = opt(r.strip_level_after);
   if (!r.slices.empty()) {
     // Lateral: towards the side the bodies turn their slices to (the furrow of the body ahead).

@@ -465,6 +465,8 @@ void SoilBinRun::prepareOnBed(Simulation& sim) {
   strip_ = StripSoil(p, {tilled_}, {wx.first, wx.second, sy.first, sy.second, -1.0, 10.0},
                      {0.0, bed.length, sy.first, sy.second, -1.0, 10.0});
   strip_level_before_ = meanLevel(before_, wx.first, wx.second, sy.first, sy.second);
+  strip_porosity_before_ = columnPorosity(p, {tilled_, pan_}, before_, wx.first, wx.second,
+                                          sy.first, sy.second, bed.pan_depth);
   // Each plough body's furrow slice: the soil over its share edge's width, from the share's
   // depth up, along the worked length.
   slices_.clear();
@@ -701,6 +703,9 @@ SoilBinResults SoilBinRun::measure() const {
   for (const auto& slice : slices_)
     r.slices.push_back(slice.moved(p, sim_->lostParticles().flags()));
   r.strip_level_after = meanLevel(r.surface, wx.first, wx.second, sy.first, sy.second);
+  r.strip_porosity_after =
+      columnPorosity(p, {tilled_, pan_}, r.surface, wx.first, wx.second, sy.first, sy.second,
+                     cfg_.bed.pan_depth, sim_->lostParticles().flags());
   if (surface_straw_before_ > 0) {
     r.straw_burial_percent =
         quality::strawBurialRate(surface_straw_before_, surfaceStrawMass(r.surface));

@@ -1,6 +1,7 @@
 #include "agri_machine_stack/dem/strip_soil.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace agri_machine_stack {
 namespace dem {
@@ -143,6 +144,41 @@ std::optional<double> meanLevel(const Heightmap& h, double x0, double x1, double
   }
   if (n == 0) return std::nullopt;
   return s / static_cast<double>(n);
+}
+
+std::optional<double> columnPorosity(const Particles& p, const std::vector<int>& species,
+                                     const Heightmap& h, double x0, double x1, double y0, double y1,
+                                     double z_floor, const std::vector<uint8_t>& lost) {
+  if (!(h.cell > 0) || h.nx <= 0 || h.ny <= 0) return std::nullopt;
+  // Which cell each particle's centre lies in; its column counts it when under the surface.
+  double columns = 0.0, solid = 0.0;
+  auto cellOf = [&](double x, double y, int& i, int& j) {
+    i = static_cast<int>(std::floor((x - h.x0) / h.cell));
+    j = static_cast<int>(std::floor((y - h.y0) / h.cell));
+    return i >= 0 && j >= 0 && i < h.nx && j < h.ny;
+  };
+  auto inRange = [&](int i, int j) {
+    const double cx = h.x0 + (i + 0.5) * h.cell, cy = h.y0 + (j + 0.5) * h.cell;
+    return cx >= x0 && cx < x1 && cy >= y0 && cy < y1;
+  };
+  for (int j = 0; j < h.ny; ++j) {
+    for (int i = 0; i < h.nx; ++i) {
+      const size_t c = static_cast<size_t>(j) * h.nx + i;
+      if (inRange(i, j) && h.valid[c] && h.height[c] > z_floor)
+        columns += (h.height[c] - z_floor) * h.cell * h.cell;
+    }
+  }
+  if (!(columns > 0)) return std::nullopt;
+  for (size_t k = 0; k < p.size(); ++k) {
+    if (!isOneOf(p.species[k], species) || (k < lost.size() && lost[k])) continue;
+    int i = 0, j = 0;
+    if (!cellOf(p.x[k], p.y[k], i, j) || !inRange(i, j)) continue;
+    const size_t c = static_cast<size_t>(j) * h.nx + i;
+    if (!h.valid[c] || p.z[k] < z_floor || p.z[k] >= h.height[c]) continue;
+    const double r = p.radius[k];
+    solid += 4.0 / 3.0 * M_PI * r * r * r;
+  }
+  return 1.0 - solid / columns;
 }
 
 }  // namespace dem

@@ -207,12 +207,14 @@ class ScenarioReport(Base):
         self.assertNotIn("beside the strip", md)  # a summary from before they were counted
         # Where the rest went, and how the strip's soil moved: 10.0 + 5.0 + 2.5 + 82.5 = 100.
         summary.update({"strip_soil_beside_plus_y_percent": 10.0, "strip_soil_beside_minus_y_percent": 5.0,
-                        "strip_soil_out_of_bin_percent": 2.5,
+                        "strip_soil_out_of_bin_percent": 2.5, "strip_soil_porosity_before": 0.4912,
+                        "strip_soil_porosity_after": 0.4437,
                         "strip_soil_displacement_p10_p50_p90_m": {"x": [-0.12, 0.0, 0.034], "y": [-0.01, 0.002, 0.25],
                                                                   "z": [-0.05, -0.004, 0.0]}})
         rep, md, _ = self.report_of("vrt", d, summary)
         self.assertEqual(rep["figures"]["strip_soil_beside_plus_y_percent"], 10.0)
         self.assertIn("| the rest: beside the strip to +y / to -y / out of the bin, % | 10.0 / 5.0 / 2.5 | |", md)
+        self.assertIn("| porosity of the strip's soil, pan to surface, before / after | 0.491 / 0.444 | |", md)
         self.assertIn("| the strip's soil moved along x (10th / 50th / 90th percentile by mass), mm | -120 / 0 / 34 | |", md)
         self.assertIn("| the strip's soil moved along y (10th / 50th / 90th percentile by mass), mm | -10 / 2 / 250 | |", md)
         # A rotor that threw a third of the strip out: the report warns, on stderr too.

@@ -284,6 +284,12 @@ TEST(SoilPass, TheEntryZoneIsLeftOutOfTheWorkedLengthAndTheStripsSoilIsCounted) 
   }
   // The tiny bed's surface lies near its 40 mm of soil.
   EXPECT_NEAR(j["strip_surface_level_before_m"].get<double>(), 0.04, 0.01);
+  // Its tilled soil was poured to about 0.5 (at most 0.01 above the asked 0.5, the pour's
+  // measure): under the profilometer's surface the columns are as loose, and as before.
+  const double before = j["strip_soil_porosity_before"].get<double>();
+  EXPECT_GT(before, 0.4);
+  EXPECT_LT(before, 0.6);
+  EXPECT_DOUBLE_EQ(j["strip_soil_porosity_after"].get<double>(), before);
 }
 
 TEST(SoilPass, AnOpenExitLetsTheToolDriveOutAndItsZoneIsLeftOutOfTheWorkedLength) {

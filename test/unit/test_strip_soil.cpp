@@ -107,6 +107,43 @@ TEST(StripSoil, MeanLevelOverTheCellsWhoseCentresLieInTheRange) {
   EXPECT_FALSE(meanLevel(h, 1.0, 2.0, 0.0, 0.2).has_value());  // outside the map
 }
 
+TEST(StripSoil, ColumnPorosityOfASimpleCubicPackingIsOneLessPiOverSix) {
+  // Spheres of r = 5 mm on a simple cubic lattice of 10 mm pitch, 4 x 4 cells of 10 mm, 3
+  // layers from z = 0: each cell's column up to 30 mm holds three spheres, so the porosity is
+  // 1 - pi / 6 = 0.4764 (the textbook value for simple cubic packing).
+  const double r = 0.005, a = 0.01;
+  Particles p;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        p.add({(i + 0.5) * a, (j + 0.5) * a, (k + 0.5) * a}, r, kDensity, kTilled);
+  Heightmap h;
+  h.cell = a;
+  h.nx = h.ny = 4;
+  h.height.assign(16, 3 * a);
+  h.valid.assign(16, true);
+  const double sc = 1.0 - M_PI / 6.0;
+  ASSERT_TRUE(columnPorosity(p, {kTilled}, h, 0, 0.04, 0, 0.04, 0.0).has_value());
+  EXPECT_NEAR(*columnPorosity(p, {kTilled}, h, 0, 0.04, 0, 0.04, 0.0), sc, 1e-12);
+  // Over one quarter of the cells (centres in [0, 0.02)^2) the same.
+  EXPECT_NEAR(*columnPorosity(p, {kTilled}, h, 0, 0.02, 0, 0.02, 0.0), sc, 1e-12);
+  // The same soil under a surface raised to 40 mm (loosened, an empty layer on top): 3 / 4
+  // as dense, porosity 1 - (3/4) pi / 6.
+  h.height.assign(16, 4 * a);
+  EXPECT_NEAR(*columnPorosity(p, {kTilled}, h, 0, 0.04, 0, 0.04, 0.0), 1 - 0.75 * M_PI / 6, 1e-12);
+  // From a floor at 10 mm: two of the three layers in 30 mm of column.
+  EXPECT_NEAR(*columnPorosity(p, {kTilled}, h, 0, 0.04, 0, 0.04, 0.01), 1 - (2.0 / 3) * M_PI / 6,
+              1e-12);
+  // Lost particles and other species are not soil; invalid cells are not columns.
+  std::vector<uint8_t> lost(p.size(), 0);
+  for (size_t k = 0; k < 16; ++k) lost[k] = 1;  // the bottom layer
+  EXPECT_NEAR(*columnPorosity(p, {kTilled}, h, 0, 0.04, 0, 0.04, 0.0, lost), 1 - 0.5 * M_PI / 6,
+              1e-12);
+  EXPECT_NEAR(*columnPorosity(p, {kPan}, h, 0, 0.04, 0, 0.04, 0.0), 1.0, 1e-12);
+  h.valid.assign(16, false);
+  EXPECT_FALSE(columnPorosity(p, {kTilled}, h, 0, 0.04, 0, 0.04, 0.0).has_value());
+}
+
 TEST(FurrowSlice, MeanDisplacementAndWhereTheTopLayerEndsUp) {
   // A slice of four particles over y in [0.3, 0.45), z from 0.02 up: heights 0.03 to 0.09, so
   // its top third (of 0.03-0.09: z >= 0.07) holds the two upper ones.

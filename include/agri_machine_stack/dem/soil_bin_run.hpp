@@ -122,6 +122,9 @@ struct SoilBinResults {
   std::optional<double> strip_kept_percent, strip_level_after;
   /// Where the strip's soil went (StripSoil::whereabouts; none: no tilled soil in the strip).
   std::optional<StripSoil::Whereabouts> strip_whereabouts;
+  /// The porosity of the strip's soil over the worked length, from the pan's top up to the
+  /// surface (columnPorosity): a tiller loosens it. None: no surface above the pan.
+  std::optional<double> strip_porosity_after;
   /// The bed's soil mass share (%) still faster than output.surface_max_speed when measured:
   /// the heightmap leaves it out, so a large share (a bed still ringing) empties the surface.
   double soil_moving_percent = 0.0;
@@ -205,7 +208,7 @@ class SoilBinRun {
   double surface_straw_before_ = 0.0;
   StripSoil strip_;                  ///< the worked strip's tilled soil before the pass
   std::vector<FurrowSlice> slices_;  ///< a plough group's slices, body by body
-  std::optional<double> strip_level_before_;
+  std::optional<double> strip_level_before_, strip_porosity_before_;
   std::optional<double> exit_sill_top_;  ///< the open exit's sill (m); none: closed or no sill
   std::optional<double> sill_top_;  ///< the open entry's sill (m above the floor); none: no sill
   std::vector<double> tracerMassInBoxes() const;

@@ -84,5 +84,15 @@ class FurrowSlice {
 /// None: no valid cell there.
 std::optional<double> meanLevel(const Heightmap& h, double x0, double x1, double y0, double y1);
 
+/// How loose the soil lies under a surface: the porosity of the columns of the valid cells of
+/// `h` whose centres lie in [x0, x1) x [y0, y1), each from `z_floor` up to its cell's height.
+/// The soil is the particles of `species` (not flagged in `lost`, by particle index) whose
+/// centres lie in a column, each counted whole: 1 - their volume / the columns' volume. A
+/// tiller loosens its strip (the porosity rises); soil that packs closer when worked lowers
+/// it. None: no column with height above z_floor.
+std::optional<double> columnPorosity(const Particles& p, const std::vector<int>& species,
+                                     const Heightmap& h, double x0, double x1, double y0, double y1,
+                                     double z_floor, const std::vector<uint8_t>& lost = {});
+
 }  // namespace dem
 }  // namespace agri_machine_stack
