@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <vector>
 
 #include "agri_machine_stack/dem/materials_yaml.hpp"
@@ -142,22 +143,38 @@ TEST(SoilBin, HeightmapBoxesAndClodsByHand) {
   EXPECT_EQ(first, "# vtk DataFile Version 3.0");
 }
 
+namespace {
+/// A 0.2 x 0.1 m bin with its five steel walls (floor, x = 0, x = 0.2, y = 0, y = 0.1), no
+/// gravity, and two 5 mm soil spheres at x = `x` heading along x at `vx`: one at half a 20 mm
+/// sill's height (z = 10 mm), one 30 mm up, above it.
+struct SillBin {
+  MaterialTable m = vrt();
+  std::unique_ptr<Simulation> sim;
+  int steel = 0;
+  SillBin(double x, double vx) {
+    SimulationOptions o;
+    o.gravity = Vec3::Zero();
+    sim = std::make_unique<Simulation>(m, o);
+    const int soil = m.index("tilled");
+    steel = m.index("tool");
+    sim->addWall({Vec3::Zero(), Vec3::UnitZ(), steel, Vec3::Zero()});
+    sim->addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
+    sim->addWall({Vec3(0.2, 0, 0), -Vec3::UnitX(), steel, Vec3::Zero()});
+    sim->addWall({Vec3::Zero(), Vec3::UnitY(), steel, Vec3::Zero()});
+    sim->addWall({Vec3(0, 0.1, 0), -Vec3::UnitY(), steel, Vec3::Zero()});
+    for (double z : {0.01, 0.03})
+      sim->particles().add(Vec3(x, 0.05, z), 0.005, 1280.0, soil, Vec3(vx, 0, 0));
+  }
+};
+}  // namespace
+
 TEST(SoilBin, TheOpenEntryKeepsASillThatHoldsTheSoilBelowIt) {
-  // A 0.2 x 0.1 m bin with its five walls, no gravity. Two 5 mm spheres head out through the
-  // start (x = 0) at 1 m/s: one at half the sill's 20 mm height, one 30 mm up, above it.
-  SimulationOptions o;
-  o.gravity = Vec3::Zero();
-  const MaterialTable m = vrt();
-  Simulation sim(m, o);
-  const int soil = m.index("tilled"), steel = m.index("tool");
-  sim.addWall({Vec3::Zero(), Vec3::UnitZ(), steel, Vec3::Zero()});
-  sim.addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
-  sim.addWall({Vec3(0.2, 0, 0), -Vec3::UnitX(), steel, Vec3::Zero()});
-  sim.addWall({Vec3::Zero(), Vec3::UnitY(), steel, Vec3::Zero()});
-  sim.addWall({Vec3(0, 0.1, 0), -Vec3::UnitY(), steel, Vec3::Zero()});
+  // The two spheres head out through the start (x = 0) at 1 m/s.
+  SillBin bin(0.02, -1.0);
+  Simulation& sim = *bin.sim;
+  const MaterialTable& m = bin.m;
+  const int steel = bin.steel;
   const double r = 0.005;
-  sim.particles().add(Vec3(0.02, 0.05, 0.01), r, 1280.0, soil, Vec3(-1, 0, 0));
-  sim.particles().add(Vec3(0.02, 0.05, 0.03), r, 1280.0, soil, Vec3(-1, 0, 0));
   const auto sill = openEntry(sim, 0.1, 0.02, steel);
   ASSERT_NE(sill, nullptr);
   ASSERT_EQ(sim.walls().size(), 5u);  // the walls keep their indices
@@ -182,7 +199,7 @@ TEST(SoilBin, TheOpenEntryKeepsASillThatHoldsTheSoilBelowIt) {
   EXPECT_LT(p.x[high], -r);
   EXPECT_DOUBLE_EQ(p.vx[high], -1.0);  // it met nothing on its way
   // No sill where the tool reaches the floor: only the end wall goes.
-  Simulation open(m, o);
+  Simulation open(m, SimulationOptions());
   open.addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
   EXPECT_EQ(openEntry(open, 0.1, 0.0, steel), nullptr);
   EXPECT_TRUE(open.tools().empty());
@@ -190,20 +207,11 @@ TEST(SoilBin, TheOpenEntryKeepsASillThatHoldsTheSoilBelowIt) {
 }
 
 TEST(SoilBin, TheOpenExitKeepsASillAtTheFarEnd) {
-  // The same 0.2 x 0.1 m bin; one sphere heads out through the far end (x = 0.2) at 1 m/s at
-  // half the 20 mm sill's height, one 30 mm up.
-  SimulationOptions o;
-  o.gravity = Vec3::Zero();
-  const MaterialTable m = vrt();
-  Simulation sim(m, o);
-  const int soil = m.index("tilled"), steel = m.index("tool");
-  sim.addWall({Vec3::Zero(), Vec3::UnitZ(), steel, Vec3::Zero()});
-  sim.addWall({Vec3::Zero(), Vec3::UnitX(), steel, Vec3::Zero()});
-  sim.addWall({Vec3(0.2, 0, 0), -Vec3::UnitX(), steel, Vec3::Zero()});
+  // The two spheres head out through the far end (x = 0.2) at 1 m/s.
+  SillBin bin(0.18, 1.0);
+  Simulation& sim = *bin.sim;
   const double r = 0.005;
-  sim.particles().add(Vec3(0.18, 0.05, 0.01), r, 1280.0, soil, Vec3(1, 0, 0));
-  sim.particles().add(Vec3(0.18, 0.05, 0.03), r, 1280.0, soil, Vec3(1, 0, 0));
-  const auto sill = openExit(sim, 0.2, 0.1, 0.02, steel);
+  const auto sill = openExit(sim, 0.2, 0.1, 0.02, bin.steel);
   ASSERT_NE(sill, nullptr);
   EXPECT_DOUBLE_EQ(sim.walls()[1].point.x(), 0.0);  // the start stays
   EXPECT_DOUBLE_EQ(sim.walls()[2].point.x(), 0.2 + 1e3);
