@@ -32,7 +32,11 @@ bed: {length: 0.9, width: 0.85, tilled_depth: 0.075, pan_depth: 0.08, radius_min
 settle: {ke_per_particle: 1.0e-8, max_time: 0.25, straw_time: 0.08}
 straw: {mass_per_area: 0.74962, lengths: [0.10], diameter: 0.01}
 tool: {plough: {theta: 12, delta_theta: 11, scale: 0.5, bodies: 2}, speed: 1.1, depth: 0.105, start_x: -0.25, y: 0.475}
-run: {distance: 0.7, land_s: 0.1, open_entry: 1, open_furrow: 1, strip_width: 0.3, box_length: 0.05}
+# The bodies drive on out of the open far end (since 2026-12-24, fourteenth session): with a
+# pass of 0.7 m the trailing body stopped 0.27 m into the bin, so every box lay in the bodies'
+# entry transient. The first 0.3 m (two working widths) and the last 0.25 m are left out.
+run: {distance: 1.3, land_s: 0.1, open_entry: 1, open_furrow: 1, strip_width: 0.3, box_length: 0.05,
+      entry_length: 0.3, open_exit: 1, exit_length: 0.25}
 timestep: {rayleigh_fraction: 0.2, max_speed: 100.0, reorder_every: 1000}
 output: {dir: results/plow_body, heightmap_cell: 0.01, surface_max_speed: 0.1, vtk_frames: 2, progress_s: 10.0,
          checkpoint_every_s: 0.1}
