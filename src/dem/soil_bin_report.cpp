@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -175,6 +176,120 @@ void SoilBinRun::writeAfter(const SoilBinResults& r, const std::string& dir) con
   wcsv.precision(12);
   for (size_t k = 0; k < r.worked_clod_d.size(); ++k)
     wcsv << r.worked_clod_d[k] << "," << r.worked_clod_m[k] << "\n";
+}
+
+void SoilBinRun::linesOf(const Heightmap& h, SoilBinResults& r) const {
+  // Transverse lines (along y) of the surface over the worked length and the strip.
+  const auto wx = workedX();
+  const auto sy = stripY();
+  for (int i = 0; i < h.nx; ++i) {
+    const double x = h.x0 + (i + 0.5) * h.cell;
+    if (x < wx.first || x > wx.second) continue;
+    std::vector<double> l, ly;
+    for (int j = 0; j < h.ny; ++j) {
+      const double y = h.y0 + (j + 0.5) * h.cell;
+      const size_t c = static_cast<size_t>(j) * h.nx + i;
+      if (y >= sy.first && y <= sy.second && h.valid[c]) {
+        l.push_back(h.height[c]);
+        ly.push_back(y);
+      }
+    }
+    if (l.size() >= 2) {
+      r.profiles.push_back(l);
+      r.profile_x.push_back(x);
+      r.profile_y.push_back(ly);
+    }
+  }
+}
+
+SoilBinResults SoilBinRun::measure() const {
+  SoilBinResults r;
+  r.surface = surface(cfg_.surface_max_speed);
+  r.straw_after = strawNow();
+  try {
+    r.cleaning_percent = quality::strawCleaningRate(straw_before_, r.straw_after);
+  } catch (const quality::QualityError&) {
+  }
+  linesOf(r.surface, r);
+  const auto wx = workedX();
+  const auto sy = stripY();
+  r.flatness_lines = static_cast<int>(r.profiles.size());
+  r.flatness_mm = flatnessMillimetres(r.profiles);
+  // Tracer-layer masses per box: for each tracer sublayer (0 = the settled tilled layer's
+  // top third), its mass in the top, middle and bottom third of the settled tilled layer's
+  // depth (anything below its bottom third, into the furrow, counts as bottom). Surface-soil
+  // burial (PLOW eq 15): layer 0 in the bottom third over all of layer 0 in the box.
+  const double third = (tilled_top_ - tilled_bottom_) / 3.0;
+  const auto& p = sim_->particles();
+  r.burial = nlohmann::json::array();
+  for (const auto& box : boxes_) {
+    std::array<std::array<double, 3>, 3> mass{};
+    for (size_t i = 0; i < p.size(); ++i) {
+      const uint32_t id = p.id[i];
+      if (id >= tracer_.size() || tracer_[id] < 0) continue;
+      const Vec3 x = p.position(i);
+      if (!box.contains(x)) continue;
+      const int k =
+          x.z() < tilled_bottom_ + third ? 2 : (x.z() < tilled_bottom_ + 2.0 * third ? 1 : 0);
+      mass[tracer_[id]][k] += p.mass[i];
+    }
+    r.tracer_mass.push_back(mass);
+    double kept = 0.0;
+    for (const auto& layer : mass) kept += layer[0] + layer[1] + layer[2];
+    const double before = tracer_before_[r.tracer_mass.size() - 1];
+    r.box_soil_kept.push_back(before > 0 ? nlohmann::json(100.0 * kept / before)
+                                         : nlohmann::json(nullptr));
+    const double total = mass[0][0] + mass[0][1] + mass[0][2];
+    r.burial.push_back(total > 0 ? nlohmann::json(100.0 * mass[0][2] / total)
+                                 : nlohmann::json(nullptr));
+  }
+  clodSizes(*sim_, {tilled_, pan_}, r.clod_d, r.clod_m);
+  // Breakage in the worked volume: each soil particle there counts with its clod's size.
+  const Box worked{wx.first, wx.second, sy.first, sy.second, mean_surface_ - cfg_.depth, 10.0};
+  const ClodsInBox wc = clodsInBox(*sim_, {tilled_, pan_}, worked, 0.025);
+  r.worked_clod_d = wc.d;
+  r.worked_clod_m = wc.m;
+  if (wc.all > 0) r.worked_breakage_percent = 100.0 * wc.fine / wc.all;
+  const double band = cfg_.heightmap_cell;
+  const int bands = static_cast<int>(std::ceil((sy.second - sy.first) / band - 1e-9));
+  for (int k = 0; k < bands; ++k) {
+    Box b = worked;
+    b.y0 = sy.first + k * band;
+    b.y1 = k + 1 == bands ? sy.second : sy.first + (k + 1) * band;
+    const ClodsInBox c = clodsInBox(*sim_, {tilled_, pan_}, b, 0.025);
+    r.band_y.push_back(0.5 * (b.y0 + b.y1));
+    r.band_soil_kg.push_back(c.all);
+    r.band_breakage_percent.push_back(c.all > 0 ? std::optional<double>(100.0 * c.fine / c.all)
+                                                : std::nullopt);
+  }
+  r.strip_kept_percent = strip_.keptPercent(p);
+  r.strip_whereabouts = strip_.whereabouts(p, sim_->lostParticles().flags());
+  {
+    const std::vector<uint8_t>& lost = sim_->lostParticles().flags();
+    double moving = 0.0, soil = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      if ((p.species[i] != tilled_ && p.species[i] != pan_) || (i < lost.size() && lost[i]))
+        continue;
+      soil += p.mass[i];
+      if (p.velocity(i).norm() > cfg_.surface_max_speed) moving += p.mass[i];
+    }
+    if (soil > 0) r.soil_moving_percent = 100.0 * moving / soil;
+  }
+  for (const auto& slice : slices_)
+    r.slices.push_back(slice.moved(p, sim_->lostParticles().flags()));
+  r.strip_level_after = meanLevel(r.surface, wx.first, wx.second, sy.first, sy.second);
+  r.strip_porosity_after =
+      columnPorosity(p, {tilled_, pan_}, r.surface, wx.first, wx.second, sy.first, sy.second,
+                     cfg_.bed.pan_depth, sim_->lostParticles().flags());
+  if (surface_straw_before_ > 0) {
+    r.straw_burial_percent =
+        quality::strawBurialRate(surface_straw_before_, surfaceStrawMass(r.surface));
+  }
+  return r;
+}
+
+double flatnessMillimetres(const std::vector<std::vector<double>>& profiles) {
+  return profiles.empty() ? 0.0 : 1000.0 * quality::seedbedFlatness(profiles);
 }
 
 }  // namespace dem

@@ -79,6 +79,9 @@ struct SoilBinConfig {
   std::optional<UrdfRotor> urdf_rotor;
 };
 
+/// VRT eq (8), the seedbed flatness, in mm over transverse lines of heights (m); 0 without any.
+double flatnessMillimetres(const std::vector<std::vector<double>>& profiles);
+
 /// Reads and checks a scenario file: unknown keys, non-numbers and out-of-range values
 /// throw DemError naming the file and the key.
 SoilBinConfig loadSoilBinConfig(const std::string& file);
